@@ -1,0 +1,72 @@
+"""Bushing discs bound to a compiled model: gather site kinematics, apply the law, scatter.
+
+Bind once after compile (names -> index arrays, neutral offsets from ``qpos0``), then every call of
+:meth:`Bushings.apply` only gathers, computes and scatters, for all levels at once.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from spine_mj.bushings.law import bushing_wrench
+from spine_mj.bushings.params import BushingTable
+from spine_mj.coupling.pairs import PairPose, SitePairs
+from spine_mj.coupling.wrench import WrenchScatter
+from spine_mj.kinematics import cardan_xyz
+
+
+@dataclasses.dataclass(frozen=True)
+class Bushings:
+    """A set of N 6-DOF bushings between ``<level>_sup`` and ``<level>_inf`` site pairs.
+
+    Attributes:
+        pairs: the bound site pairs (levels).
+        stiffness: (N, 6, 6) K.
+        damping: (N, 6, 6) C.
+        scatter: wrench scatter onto the 2N site bodies (superior ones first).
+    """
+
+    pairs: SitePairs
+    stiffness: np.ndarray
+    damping: np.ndarray
+    scatter: WrenchScatter
+
+    @classmethod
+    def bind(cls, model: mujoco.MjModel, table: BushingTable) -> Bushings:
+        """Resolves the sites of ``table.levels`` and measures the neutral pose at ``qpos0``."""
+        pairs = SitePairs.bind(model, table.levels)
+        scatter = WrenchScatter.bind(model, pairs.sites.body)
+        return cls(pairs, table.stiffness, table.damping, scatter)
+
+    @property
+    def levels(self) -> tuple[str, ...]:
+        """Level names."""
+        return self.pairs.names
+
+    def wrench(self, pose: PairPose) -> tuple[np.ndarray, np.ndarray]:
+        """Force and moment on the superior bodies, in the pair frames [N, N m]."""
+        return bushing_wrench(
+            pose.translation,
+            cardan_xyz(pose.rotation),
+            pose.translation_rate,
+            pose.angular_velocity,
+            stiffness=self.stiffness,
+            damping=self.damping,
+        )
+
+    def apply(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Adds the bushing forces of all levels to ``data.qfrc_passive``."""
+        pose = self.pairs.pose(data)
+        force, moment = self.wrench(pose)
+        fm = np.einsum("nij,nkj->nki", pose.frame, np.stack([force, moment], axis=1))
+        wrench = np.concatenate([fm, -fm])
+        points = np.concatenate([pose.point, pose.point])
+        self.scatter.add(model, data, wrench[:, 0], wrench[:, 1], points, data.qfrc_passive)
+
+    def observe(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """Per-level force [N] and moment [N m] on the superior body, in the pair frames."""
+        force, moment = self.wrench(self.pairs.pose(data))
+        return {"force_N": force, "moment_Nm": moment}

@@ -1,0 +1,85 @@
+"""Relative kinematics of site pairs: the superior (slave) site seen from the inferior (master) one.
+
+Used by the bushings, by the per-level rotation measurement, and by the FE gluing (paper eq 4:
+Delta = A^T (r_P1 - r_P2)). The pair frame is the inferior site's frame times the neutral relative
+rotation, so that translation and rotation are zero in the neutral configuration (``qpos0``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from spine_mj.coupling.sites import SiteSet
+
+
+@dataclasses.dataclass(frozen=True)
+class PairPose:
+    """Relative pose and velocity of N site pairs, in the pair frames.
+
+    Attributes:
+        translation: (N, 3) translation from neutral [m].
+        rotation: (N, 3, 3) relative rotation from neutral.
+        translation_rate: (N, 3) [m/s].
+        angular_velocity: (N, 3) relative angular velocity [rad/s].
+        frame: (N, 3, 3) pair frame in the world.
+        point: (N, 3) world position of the superior site [m].
+    """
+
+    translation: np.ndarray
+    rotation: np.ndarray
+    translation_rate: np.ndarray
+    angular_velocity: np.ndarray
+    frame: np.ndarray
+    point: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class SitePairs:
+    """N (superior, inferior) site pairs bound to a model.
+
+    Attributes:
+        names: (N,) pair names (level names such as ``C5-C6``).
+        sites: the 2N sites, superior ones first.
+        neutral_rotation: (N, 3, 3) relative rotation at ``qpos0``.
+        neutral_offset: (N, 3) relative translation at ``qpos0``, in the pair frame [m].
+    """
+
+    names: tuple[str, ...]
+    sites: SiteSet
+    neutral_rotation: np.ndarray
+    neutral_offset: np.ndarray
+
+    @classmethod
+    def bind(cls, model: mujoco.MjModel, names: tuple[str, ...] | list[str]) -> SitePairs:
+        """Resolves ``<stem>_sup`` / ``<stem>_inf`` sites of each level name and measures the
+        neutral pose at ``qpos0``.
+        """
+        stems = [n.replace("-", "_") for n in names]
+        sites = SiteSet.bind(model, [f"{s}_sup" for s in stems] + [f"{s}_inf" for s in stems])
+        data = mujoco.MjData(model)
+        mujoco.mj_kinematics(model, data)
+        pos, rot = sites.poses(data)
+        k = len(stems)
+        r0 = rot[k:].transpose(0, 2, 1) @ rot[:k]
+        offset = np.einsum("nji,nj->ni", rot[k:] @ r0, pos[:k] - pos[k:])
+        return cls(tuple(names), sites, r0, offset)
+
+    def pose(self, data: mujoco.MjData, *, velocities: bool = True) -> PairPose:
+        """Relative pose (and, if asked, velocity: needs ``cvel``) of every pair."""
+        k = len(self.names)
+        pos, rot = self.sites.poses(data)
+        ps = pos[:k]
+        frame = rot[k:] @ self.neutral_rotation
+        ft = frame.transpose(0, 2, 1)
+        translation = np.einsum("nij,nj->ni", ft, ps - pos[k:]) - self.neutral_offset
+        rotation = ft @ rot[:k]
+        if velocities:
+            omega, vel = self.sites.velocities(data, np.concatenate([ps, ps]))
+            rate = np.einsum("nij,nj->ni", ft, vel[:k] - vel[k:])
+            ang = np.einsum("nij,nj->ni", ft, omega[:k] - omega[k:])
+        else:
+            rate = ang = np.zeros_like(translation)
+        return PairPose(translation, rotation, rate, ang, frame, ps)

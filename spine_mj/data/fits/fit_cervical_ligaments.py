@@ -1,0 +1,308 @@
+"""Derive the cervical ligament material table from the transcribed literature data.
+
+Run ``python spine_mj/data/fits/fit_cervical_ligaments.py`` to print the table (CSV) that
+``spine_mj/data/ligament_materials_cervical.csv`` must equal; ``--write`` writes it, ``--report``
+prints the fit diagnostics to stderr. Inputs (all in this folder, transcribed from
+``literature.md``):
+
+* ``mattucci_2015_median_curves.csv``, ``mattucci_2015_summary.csv`` (section 3.1): pooled
+  C2-C3...C7-T1 quasi-static force-displacement medians;
+* ``barrett_2016_frames.csv``, ``barrett_2016_attachments.csv`` (sections 1.2, 2.1, 4.1 and 4.2;
+  the two via points from the Barrett 2016 ligament coordinate file): neutral-posture geometry
+  that gives each ligament type a reference length;
+* ``upper_cervical_inputs.csv`` (section 3.3): Barrett 2016 collagen stiffness and Dvorak 1988
+  strengths;
+* ``high_rate_peak_forces.csv`` (section 3.2): ~723 mm/s peak forces used for the damping.
+
+Method, lower cervical (ALL, PLL, LF, CL, ISL): the law of eq 11 written in displacement,
+``F = K d^2 / (2 d_B)`` for ``d < d_B`` and ``K (d - d_B / 2)`` beyond, is fitted to the median
+curve points to which at least half of the specimens still contribute (least squares: K in closed
+form for each d_B on a 1 um grid). The reference length L_ref is the Barrett neutral path length of
+the level (one row per level, so that every level reproduces the pooled force-displacement
+curve with the model's own geometry); ``eps_B = d_B / L_ref`` and ``eps_F = d_F / L_ref``, where
+d_F is the displacement at which the fitted law reaches the median peak force (the failure
+plateau then equals the median failure force; the mean displacement at peak is reported beside
+it and is within 0.05-0.51 mm for ALL, PLL, CL and ISL, while for LF, whose median curve never
+leaves the toe region, it lies before d_B and could not be used).
+
+Upper cervical: Barrett's collagen stiffness of his lognormal fibre-recruitment law (read as its
+linear-region slope in N/mm; the only upper-cervical stiffness in the data) is brought onto the
+scale of the eq 11 fits, since his subaxial values sit 1.3-2.8 times above them:
+``K = s * k_Barrett`` with ``s`` the median over the five subaxial types of
+``K_fit / k_Barrett`` (``barrett_2016_subaxial_stiffness.csv``). L_ref is the Barrett
+path length of the structure; eps_B and eps_F come from the analogous subaxial fit (named in
+``upper_cervical_inputs.csv``; strains of a type = its d / its mean Barrett length) or, where no
+analogue transfers, from the median over the five subaxial types (the LF strains are not used:
+with Barrett's short LF paths, mean 4.6 mm, its toe strain exceeds 1), except where a strength
+F_fail exists:
+``eps_F = F_fail / (K L_ref) + eps_B / 2`` (the failure plateau of the law equals the strength).
+
+Damping C: van der Horst's coefficient is not in the data. Attributing the whole rise of the peak
+force from quasi-static (Mattucci median) to ~723 mm/s (Ivancic 2007) to eq 10 at failure gives
+``C = (F_fast / F_slow - 1) L_ref / v`` for LF and CL; their mean is used for every ligament.
+"""
+
+import argparse
+import csv
+import io
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+TABLE = HERE.parent / "ligament_materials_cervical.csv"
+SUBAXIAL_LEVELS = {
+    "C3": "C2-C3",
+    "C4": "C3-C4",
+    "C5": "C4-C5",
+    "C6": "C5-C6",
+    "C7": "C6-C7",
+    "T1": "C7-T1",
+}
+"""Lower-cervical level keyed by the segment that carries the ligament origin (the lower one)."""
+SUBAXIAL_TYPES = ("ALL", "PLL", "LF", "ISL", "CL")
+PRETENSION_N = {"ALL": 1.8, "PLL": 3.0, "LF": 18.0}
+COLUMNS = (
+    "ligament_type",
+    "region",
+    "levels",
+    "stiffness_N_per_m",
+    "toe_strain_1",
+    "failure_strain_1",
+    "damping_s",
+    "pretension_N",
+    "reference_length_mm",
+    "source",
+)
+
+
+def read_rows(name: str) -> list[dict[str, str]]:
+    """Rows of an input CSV of this folder."""
+    with open(HERE / name, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def toe_linear_shape(d: np.ndarray, d_b: np.ndarray) -> np.ndarray:
+    """Eq 11 in displacement divided by K: d^2/(2 d_B) below d_B, d - d_B/2 above [mm]."""
+    return np.where(d < d_b, d**2 / (2.0 * d_b), d - 0.5 * d_b)
+
+
+def fit_toe_linear(d: np.ndarray, f: np.ndarray) -> tuple[float, float, float]:
+    """Least-squares K [N/mm], d_B [mm] and RMS residual [N] of eq 11 through the points."""
+    d_b = np.arange(1, int(round(d.max() * 1000)) + 1)[:, None] / 1000.0
+    q = toe_linear_shape(d[None, :], d_b)
+    k = (q @ f) / np.einsum("ij,ij->i", q, q)
+    sse = ((k[:, None] * q - f) ** 2).sum(axis=1)
+    best = int(np.argmin(sse))
+    return float(k[best]), float(d_b[best, 0]), float(np.sqrt(sse[best] / d.size))
+
+
+def frames() -> dict[str, tuple[float, np.ndarray, np.ndarray]]:
+    """Per segment: sagittal tilt [rad], local and global (y, z) of its reference point [mm]."""
+    out = {}
+    for r in read_rows("barrett_2016_frames.csv"):
+        local = np.array([float(r["ref_local_y_mm"]), float(r["ref_local_z_mm"])])
+        glob = np.array([float(r["ref_global_y_mm"]), float(r["ref_global_z_mm"])])
+        out[r["segment"]] = (np.radians(float(r["sagittal_tilt_deg"])), local, glob)
+    return out
+
+
+def to_global(frame: tuple[float, np.ndarray, np.ndarray], xyz: np.ndarray) -> np.ndarray:
+    """Barrett local point (x lateral, y anterior, z superior) [mm] in the assembled posture."""
+    tilt, local, glob = frame
+    c, s = np.cos(tilt), np.sin(tilt)
+    y, z = xyz[1] - local[0], xyz[2] - local[1]
+    return np.array([xyz[0], glob[0] + c * y - s * z, glob[1] + s * y + c * z])
+
+
+def path_lengths() -> dict[tuple[str, str], float]:
+    """Barrett neutral-posture path length [mm] keyed by (structure, origin segment)."""
+    fr = frames()
+    out = {}
+    for r in read_rows("barrett_2016_attachments.csv"):
+        points = [("origin", r["origin_segment"])]
+        if r["via_segment"]:
+            points.append(("via", r["via_segment"]))
+        points.append(("insertion", r["insertion_segment"]))
+        xyz = [
+            to_global(fr[seg], np.array([float(r[f"{p}_{a}_mm"]) for a in "xyz"]))
+            for p, seg in points
+        ]
+        out[(r["structure"], r["origin_segment"])] = float(
+            sum(np.linalg.norm(b - a) for a, b in zip(xyz[:-1], xyz[1:], strict=True))
+        )
+    return out
+
+
+def subaxial_fits(lengths: dict[tuple[str, str], float]) -> dict[str, dict[str, float]]:
+    """Fit of eq 11 (displacement form) and mean reference length per lower-cervical type."""
+    curves = read_rows("mattucci_2015_median_curves.csv")
+    fits = {}
+    for s in read_rows("mattucci_2015_summary.csv"):
+        typ, n = s["ligament_type"], int(s["specimens_1"])
+        pts = [c for c in curves if c["ligament_type"] == typ and 2 * int(c["specimens_1"]) >= n]
+        d = np.array([float(c["displacement_mm"]) for c in pts])
+        f = np.array([float(c["median_force_N"]) for c in pts])
+        k, d_b, rms = fit_toe_linear(d, f)
+        peak = float(s["peak_force_median_N"])
+        d_f = peak / k + 0.5 * d_b
+        if d_f <= d_b:
+            raise SystemExit(f"{typ}: median peak force is reached inside the toe region")
+        fits[typ] = {
+            "k": k,
+            "d_b": d_b,
+            "d_f": d_f,
+            "rms": rms,
+            "points": d.size,
+            "l_ref": float(np.mean([lengths[(typ, seg)] for seg in SUBAXIAL_LEVELS])),
+            "d_peak": float(s["peak_displacement_mean_mm"]),
+            "peak_median": peak,
+            "k_median": float(s["linear_stiffness_median_N_per_mm"]),
+        }
+        fits[typ]["eps_b"] = d_b / fits[typ]["l_ref"]
+        fits[typ]["eps_f"] = d_f / fits[typ]["l_ref"]
+    fits["subaxial_median"] = {
+        key: float(np.median([fits[t][key] for t in SUBAXIAL_TYPES])) for key in ("eps_b", "eps_f")
+    }
+    return fits
+
+
+def barrett_scale(fits: dict[str, dict[str, float]]) -> tuple[float, str]:
+    """Median ratio of the eq 11 fit K to Barrett's collagen stiffness over the subaxial types."""
+    ratios = {
+        r["ligament_type"]: fits[r["ligament_type"]]["k"]
+        / float(r["barrett_collagen_stiffness_N_per_mm"])
+        for r in read_rows("barrett_2016_subaxial_stiffness.csv")
+    }
+    s = float(np.median(list(ratios.values())))
+    parts = ", ".join(f"{t} {v:.3f}" for t, v in ratios.items())
+    return s, f"K=s*k_Barrett with s={s:.4f}=median of K_fit/k_Barrett ({parts})"
+
+
+def damping(fits: dict[str, dict[str, float]]) -> tuple[float, str]:
+    """Damping coefficient C [s] from the high-rate peak forces, and how it was derived."""
+    parts = []
+    for r in read_rows("high_rate_peak_forces.csv"):
+        fit = fits[r["ligament_type"]]
+        rate = float(r["elongation_rate_mm_per_s"]) / fit["l_ref"]
+        parts.append((float(r["peak_force_N"]) / fit["peak_median"] - 1.0) / rate)
+    c = float(np.mean(parts))
+    how = (
+        f"damping: mean of (F_723mm/s / F_quasistatic - 1) / (v / L_ref) for LF and CL "
+        f"= {np.round(parts, 5).tolist()} s (Ivancic 2007 vs Mattucci 2015 medians)"
+    )
+    return c, how
+
+
+def table_rows() -> list[dict[str, str]]:
+    """Every row of the cervical material table, formatted as in the CSV."""
+    lengths = path_lengths()
+    fits = subaxial_fits(lengths)
+    c, c_how = damping(fits)
+    rows = []
+    for typ in SUBAXIAL_TYPES:
+        fit = fits[typ]
+        for segment, level in SUBAXIAL_LEVELS.items():
+            l_ref = lengths[(typ, segment)]
+            source = (
+                f"K and d_B={fit['d_b']:.3f} mm fitted to the Mattucci 2015 median curve "
+                f"({fit['points']} points; RMS {fit['rms']:.1f} N; median specimen linear "
+                f"stiffness {fit['k_median']:.0f} N/mm); d_F={fit['d_f']:.2f} mm where the fit "
+                f"reaches the median peak force {fit['peak_median']:.0f} N (mean displacement at "
+                f"peak {fit['d_peak']:.2f} mm); eps=d/L_ref with L_ref the Barrett 2016 neutral "
+                f"path length of this level; {c_how}"
+            )
+            rows.append(
+                _row(typ, level, fit["k"], fit["d_b"] / l_ref, fit["d_f"] / l_ref, c, l_ref, source)
+            )
+    scale, scale_how = barrett_scale(fits)
+    done: dict[str, float] = {}
+    for u in read_rows("upper_cervical_inputs.csv"):
+        typ, k = u["ligament_type"], scale * float(u["barrett_collagen_stiffness_N_per_mm"])
+        l_ref = lengths[(typ, u["geometry_origin_segment"])]
+        toe_from, fail_from = u["toe_strain_from"], u["failure_strain_from"]
+        eps_b = fits[toe_from]["eps_b"]
+        if fail_from == "strength":
+            eps_f = float(u["strength_N"]) / (k * l_ref) + 0.5 * eps_b
+            fail_how = "eps_F=F_fail/(K L_ref)+eps_B/2"
+        elif fail_from in fits:
+            eps_f, fail_how = fits[fail_from]["eps_f"], f"eps_F of {fail_from}"
+        else:
+            eps_f, fail_how = done[fail_from], f"eps_F of {fail_from}"
+        done[f"{typ}_{u['levels'].replace('-', '_')}"] = eps_f
+        source = (
+            f"{u['source']}; {scale_how}; eps_B of {toe_from}; {fail_how}; subaxial strains = "
+            f"d/(mean Barrett path length of the type); L_ref=Barrett 2016 neutral path length; "
+            f"{c_how}"
+        )
+        rows.append(_row(typ, u["levels"], k, eps_b, eps_f, c, l_ref, source))
+    return rows
+
+
+def _row(
+    typ: str,
+    levels: str,
+    k_n_per_mm: float,
+    eps_b: float,
+    eps_f: float,
+    c: float,
+    l_ref_mm: float,
+    source: str,
+) -> dict[str, str]:
+    """One formatted table row (K converted from N/mm to N/m)."""
+    return {
+        "ligament_type": typ,
+        "region": "cervical",
+        "levels": levels,
+        "stiffness_N_per_m": f"{k_n_per_mm * 1000.0:.0f}",
+        "toe_strain_1": f"{eps_b:.4f}",
+        "failure_strain_1": f"{eps_f:.4f}",
+        "damping_s": f"{c:.5f}",
+        "pretension_N": f"{PRETENSION_N.get(typ, 0.0):.1f}",
+        "reference_length_mm": f"{l_ref_mm:.2f}",
+        "source": source,
+    }
+
+
+def table_text() -> str:
+    """The cervical material table as CSV text."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(table_rows())
+    return out.getvalue()
+
+
+def report() -> str:
+    """Fit diagnostics of the subaxial types."""
+    fits = subaxial_fits(path_lengths())
+    lines = ["type K[N/mm] d_B[mm] d_F[mm] d_peak[mm] rms[N] mean_L[mm] eps_B eps_F"]
+    for t in SUBAXIAL_TYPES:
+        f = fits[t]
+        lines.append(
+            f"{t:4s} {f['k']:7.1f} {f['d_b']:7.3f} {f['d_f']:7.2f} {f['d_peak']:7.2f} "
+            f"{f['rms']:6.1f} {f['l_ref']:8.2f} {f['eps_b']:.4f} {f['eps_f']:.4f}"
+        )
+    lines.append(f"damping: {damping(fits)}")
+    lengths = path_lengths()
+    lines += [f"L {s}/{o}: {v:.2f} mm" for (s, o), v in lengths.items()]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    """Print (or write) the table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--write", action="store_true", help=f"write {TABLE.name}")
+    parser.add_argument("--report", action="store_true", help="fit diagnostics on stderr")
+    args = parser.parse_args()
+    text = table_text()
+    if args.write:
+        TABLE.write_text(text)
+    if args.report:
+        print(report(), file=sys.stderr)
+    sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,121 @@
+"""Derive the lumbar ligament material table from the transcribed literature data.
+
+Run ``python spine_mj/data/fits/fit_lumbar_ligaments.py`` to print the table (CSV) that
+``spine_mj/data/ligament_materials_lumbar.csv`` must equal; ``--write`` writes it. Inputs (this
+folder, transcribed from ``literature.md`` section 3.4 and 4.5):
+
+* ``lumbar_type_inputs.csv``: large-strain modulus E, cross-section A, transition strain and
+  failure load per type (PMC2913991 Table 3; for the capsule J Orthop Surg Res 2021 Table 1 and
+  PMC8147546 Table 2);
+* ``remus_2021_levels.csv``, ``remus_2021_centroids.csv``: Remus 2021 calibrated spring stiffness
+  per level and mean attachment points (the model geometry).
+
+Method: the printed bilinear law (E_small up to the transition strain, E_large beyond) is mapped
+onto eq 11 as the paper does with Pintar's data: ``eps_B`` = transition strain and the linear
+region carries the large-strain modulus, ``K L0 = E_large A g``. L0 is the Remus neutral length of
+the level (distance of the mean attachment points), so ``K = E_large A g / L0``; the level factor
+``g = k_level / mean_levels(k)`` is Remus' calibrated per-level spring stiffness normalised to a
+mean of 1. The failure plateau equals the failure load at g = 1:
+``eps_F = F_fail / (E_large A) + eps_B / 2``; the capsule has no failure data (``inf``). The
+damping is the cervical value (the paper adopts van der Horst's cervical damping for the lumbar
+ligaments); see ``fit_cervical_ligaments.py``.
+"""
+
+import argparse
+import csv
+import io
+import sys
+from pathlib import Path
+
+import numpy as np
+from fit_cervical_ligaments import COLUMNS, PRETENSION_N, damping, path_lengths, subaxial_fits
+
+HERE = Path(__file__).resolve().parent
+TABLE = HERE.parent / "ligament_materials_lumbar.csv"
+LEVELS = ("L1-L2", "L2-L3", "L3-L4", "L4-L5", "L5-S1")
+TYPES = ("ALL", "PLL", "LF", "ISL", "SSL", "CL")
+
+
+def read_rows(name: str) -> list[dict[str, str]]:
+    """Rows of an input CSV of this folder."""
+    with open(HERE / name, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def remus_lengths_and_factors() -> dict[tuple[str, str], tuple[float, float]]:
+    """(L0 [mm], level factor g) keyed by (type, level), from the Remus 2021 model."""
+    centroid = {
+        r["segment"]: np.array([float(r[f"{a}_mm"]) for a in "xyz"])
+        for r in read_rows("remus_2021_centroids.csv")
+    }
+    rows = read_rows("remus_2021_levels.csv")
+    out = {}
+    for typ in TYPES:
+        mine = [r for r in rows if r["ligament_type"] == typ]
+        k = np.array([float(r["spring_stiffness_N"]) for r in mine])
+        for r, g in zip(mine, k / k.mean(), strict=True):
+            upper, lower = r["level"].split("-")
+            a = centroid[upper] + [float(r[f"origin_offset_{c}_mm"]) for c in "xyz"]
+            b = centroid[lower] + [float(r[f"insertion_offset_{c}_mm"]) for c in "xyz"]
+            out[(typ, r["level"])] = (float(np.linalg.norm(b - a)), float(g))
+    return out
+
+
+def table_rows() -> list[dict[str, str]]:
+    """Every row of the lumbar material table, formatted as in the CSV."""
+    c, c_how = damping(subaxial_fits(path_lengths()))
+    geometry = remus_lengths_and_factors()
+    rows = []
+    for t in read_rows("lumbar_type_inputs.csv"):
+        typ = t["ligament_type"]
+        ea = float(t["large_strain_modulus_MPa"]) * float(t["area_mm2"])  # N
+        eps_b = float(t["transition_strain_pct"]) / 100.0
+        fail = t["failure_load_N"]
+        eps_f = float(fail) / ea + 0.5 * eps_b if fail else np.inf
+        fail_how = "eps_F=F_fail/(E A)+eps_B/2" if fail else "eps_F=inf"
+        for level in LEVELS:
+            l0, g = geometry[(typ, level)]
+            source = (
+                f"{t['source']}; K=E A g/L0 with g={g:.3f} (Remus 2021 calibrated k of this level "
+                f"/ mean over levels) and L0=Remus 2021 neutral length; eps_B=transition strain; "
+                f"{fail_how}; damping as cervical ({c_how})"
+            )
+            rows.append(
+                {
+                    "ligament_type": typ,
+                    "region": "lumbar",
+                    "levels": level,
+                    "stiffness_N_per_m": f"{ea * g / l0 * 1000.0:.0f}",
+                    "toe_strain_1": f"{eps_b:.4f}",
+                    "failure_strain_1": f"{eps_f:.4f}",
+                    "damping_s": f"{c:.5f}",
+                    "pretension_N": f"{PRETENSION_N.get(typ, 0.0):.1f}",
+                    "reference_length_mm": f"{l0:.2f}",
+                    "source": source,
+                }
+            )
+    return rows
+
+
+def table_text() -> str:
+    """The lumbar material table as CSV text."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(table_rows())
+    return out.getvalue()
+
+
+def main() -> None:
+    """Print (or write) the table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--write", action="store_true", help=f"write {TABLE.name}")
+    args = parser.parse_args()
+    text = table_text()
+    if args.write:
+        TABLE.write_text(text)
+    sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()

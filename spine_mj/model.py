@@ -1,0 +1,89 @@
+"""A spine region ready to simulate: the compiled MJCF plus its force elements, bound once."""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+from collections.abc import Iterator
+from typing import Protocol
+
+import mujoco
+
+from spine_mj.anatomy import REGIONS, Anatomy, load_anatomy
+from spine_mj.bushings.params import load_bushings, preload_factor
+from spine_mj.bushings.passive import Bushings
+from spine_mj.coupling.callback import compile_spec, passive_forces
+from spine_mj.errors import InputError
+from spine_mj.xml import model_path
+
+
+class ForceElement(Protocol):
+    """What the passive dispatcher needs of a force element (bushings, ligaments, contacts...)."""
+
+    def apply(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Adds this element's generalised forces to ``data.qfrc_passive``."""
+
+    def observe(self, data: mujoco.MjData) -> dict:
+        """Arrays worth recording at the current state."""
+
+
+@dataclasses.dataclass
+class SpineModel:
+    """A compiled spine with bound force elements.
+
+    Attributes:
+        region: ``"cervical"`` or ``"lumbar"``.
+        anatomy: the data the model was built from.
+        spec: the MjSpec loaded from the committed MJCF (edit and recompile for variants).
+        model: the compiled MjModel.
+        elements: force elements by name (``"bushings"``; later ligaments, contacts, FE discs).
+    """
+
+    region: str
+    anatomy: Anatomy
+    spec: mujoco.MjSpec
+    model: mujoco.MjModel
+    elements: dict[str, ForceElement]
+
+    @property
+    def top_body(self) -> str:
+        """Name of the top body, where loads are applied (``head`` or ``L1``)."""
+        return self.anatomy.segments[0].name
+
+    @property
+    def levels(self) -> tuple[str, ...]:
+        """Level names top to bottom (``C0-C1`` ... ``C7-T1``)."""
+        return tuple(d.name for d in self.anatomy.discs)
+
+    def passive(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """The passive-force function: every element adds its forces."""
+        for element in self.elements.values():
+            element.apply(model, data)
+
+    @contextlib.contextmanager
+    def active(self) -> Iterator[None]:
+        """Inside the block, stepping ``self.model`` includes the force elements."""
+        with passive_forces(self.model, self.passive):
+            yield
+
+
+def load(region: str, *, preload_N: float = 0.0) -> SpineModel:
+    """Loads a spine region from the committed MJCF and binds its bushing discs.
+
+    Args:
+        region: ``"cervical"`` or ``"lumbar"``.
+        preload_N: axial compressive preload the lumbar bushings are stiffened for
+            (Gardner-Morse & Stokes 2004 factors); ignored for the cervical spine.
+
+    Returns:
+        The :class:`SpineModel`.
+    """
+    if region not in REGIONS:
+        raise InputError(f"region: expected one of {', '.join(REGIONS)}, got {region!r}")
+    anatomy = load_anatomy(region)
+    spec = mujoco.MjSpec.from_file(str(model_path(region)))
+    model = compile_spec(spec)
+    table = load_bushings(region).select([d.name for d in anatomy.discs])
+    if region == "lumbar":
+        table = table.scaled(preload_factor(preload_N))
+    return SpineModel(region, anatomy, spec, model, {"bushings": Bushings.bind(model, table)})

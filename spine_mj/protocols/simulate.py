@@ -1,0 +1,207 @@
+"""Forward dynamics of a spine under a pure moment, recorded as arrays."""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import sys
+import time
+from collections.abc import Callable, Iterator
+
+import mujoco
+import numpy as np
+from tqdm import tqdm
+
+from spine_mj.coupling.pairs import SitePairs
+from spine_mj.errors import InputError, NumericalError
+from spine_mj.model import SpineModel
+from spine_mj.protocols.loads import BoundLoad, PureMoment
+from spine_mj.protocols.measure import level_motion
+
+GRAVITY = np.array([0.0, 0.0, -9.81])
+
+
+@dataclasses.dataclass(frozen=True)
+class Run:
+    """A recorded run. Arrays are indexed (time, level or body, component); SI units.
+
+    Attributes:
+        region: ``cervical`` or ``lumbar``.
+        load: the applied load.
+        levels: level names, top to bottom.
+        bodies: moving and fixed body names, top to bottom.
+        time_s: (T,) record times [s].
+        rotation_rad: (T, L, 3) rotation vector of every level from neutral (disc frame) [rad].
+        translation_m: (T, L, 3) translation of every level from neutral (disc frame) [m].
+        body_pos_m: (T, B, 3) world positions of the body frames [m].
+        body_quat: (T, B, 4) world orientations, MuJoCo order (w, x, y, z).
+        elements: per force element, per observed quantity, (T, ...) arrays (e.g.
+            ``elements["bushings"]["moment_Nm"]`` of shape (T, L, 3)).
+        element_levels: per force element, the level names of its rows.
+        timestep_s: integrator step [s].
+        steps: integrator steps taken.
+        wall_s: wall-clock time of the run [s].
+        gravity: whether gravity was on.
+    """
+
+    region: str
+    load: PureMoment
+    levels: tuple[str, ...]
+    bodies: tuple[str, ...]
+    time_s: np.ndarray
+    rotation_rad: np.ndarray
+    translation_m: np.ndarray
+    body_pos_m: np.ndarray
+    body_quat: np.ndarray
+    elements: dict[str, dict[str, np.ndarray]]
+    element_levels: dict[str, tuple[str, ...]]
+    timestep_s: float
+    steps: int
+    wall_s: float
+    gravity: bool
+
+    def rotation_deg(self, axis: int) -> np.ndarray:
+        """(T, L) rotation of every level about anatomical axis ``axis`` (0 x, 1 y, 2 z) [deg]."""
+        return np.degrees(self.rotation_rad[:, :, axis])
+
+
+class SimulationError(NumericalError):
+    """The integration blew up; ``partial`` holds the run recorded up to the failure."""
+
+    def __init__(self, message: str, partial: Run | None):
+        super().__init__(message)
+        self.partial = partial
+
+
+class Recorder:
+    """Collects arrays at record times and turns them into a :class:`Run`."""
+
+    def __init__(self, spine: SpineModel, pairs: SitePairs):
+        self.spine, self.pairs = spine, pairs
+        self.body_ids = [spine.model.body(s.name).id for s in spine.anatomy.segments]
+        self.rows: list[dict] = []
+
+    def record(self, data: mujoco.MjData) -> None:
+        """Stores the current state."""
+        rot, trans = level_motion(self.pairs, data)
+        self.rows.append(
+            {
+                "t": data.time,
+                "rot": rot,
+                "trans": trans,
+                "pos": data.xpos[self.body_ids].copy(),
+                "quat": data.xquat[self.body_ids].copy(),
+                "el": {k: e.observe(data) for k, e in self.spine.elements.items()},
+            }
+        )
+
+    def run(self, load: PureMoment, steps: int, wall: float, gravity: bool) -> Run:
+        """The :class:`Run` of everything recorded so far."""
+        els = self.spine.elements
+        return Run(
+            region=self.spine.region,
+            load=load,
+            levels=self.pairs.names,
+            bodies=tuple(s.name for s in self.spine.anatomy.segments),
+            time_s=np.array([r["t"] for r in self.rows]),
+            rotation_rad=np.array([r["rot"] for r in self.rows]),
+            translation_m=np.array([r["trans"] for r in self.rows]),
+            body_pos_m=np.array([r["pos"] for r in self.rows]),
+            body_quat=np.array([r["quat"] for r in self.rows]),
+            elements={
+                k: {q: np.array([r["el"][k][q] for r in self.rows]) for q in self.rows[0]["el"][k]}
+                for k in els
+            }
+            if self.rows
+            else {},
+            element_levels={k: tuple(getattr(e, "levels", ())) for k, e in els.items()},
+            timestep_s=self.spine.model.opt.timestep,
+            steps=steps,
+            wall_s=wall,
+            gravity=gravity,
+        )
+
+
+@contextlib.contextmanager
+def _gravity(model: mujoco.MjModel, on: bool) -> Iterator[None]:
+    saved = model.opt.gravity.copy()
+    model.opt.gravity[:] = GRAVITY if on else 0.0
+    try:
+        yield
+    finally:
+        model.opt.gravity[:] = saved
+
+
+def _check(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Raises NumericalError naming the body and time of a MuJoCo instability or NaN."""
+    warn = data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
+    if warn.number > 0 or not np.all(np.isfinite(data.qpos)):
+        dof = warn.lastinfo if warn.number > 0 else int(np.argmax(~np.isfinite(data.qvel)))
+        body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.dof_bodyid[dof]))
+        raise NumericalError(
+            f"simulation unstable at t = {data.time:.6f} s: non-finite acceleration at dof {dof} "
+            f"(body {body})"
+        )
+
+
+def simulate(
+    spine: SpineModel,
+    load: PureMoment,
+    duration_s: float,
+    *,
+    gravity: bool = False,
+    record_every_s: float = 1e-3,
+    progress: bool = False,
+    stop: Callable[[Recorder], bool] | None = None,
+) -> Run:
+    """Forward dynamics of ``spine`` under ``load`` from the neutral posture at rest.
+
+    Args:
+        spine: the model.
+        load: the pure moment (and optional compression) on the top body.
+        duration_s: simulated time [s] (> 0, finite).
+        gravity: gravity on (-9.81 m/s^2 along world z) or off.
+        record_every_s: record interval [s].
+        progress: show a progress bar on stderr (only if it is a terminal).
+        stop: called after every record; the run ends early when it returns True.
+
+    Returns:
+        The recorded :class:`Run`.
+
+    Raises:
+        InputError: for a non-positive or non-finite duration or record interval.
+        SimulationError: when the integration becomes unstable (with the partial run).
+    """
+    for name, value in (("duration_s", duration_s), ("record_every_s", record_every_s)):
+        if not (np.isfinite(value) and value > 0):
+            raise InputError(f"{name}: expected a finite number > 0, got {value!r}")
+    model = spine.model
+    data = mujoco.MjData(model)
+    top_site = spine.anatomy.discs[0].site_names[0]
+    bound = BoundLoad.bind(model, load, spine.top_body, top_site)
+    recorder = Recorder(spine, SitePairs.bind(model, spine.levels))
+    n_steps = int(round(duration_s / model.opt.timestep))
+    every = max(1, int(round(record_every_s / model.opt.timestep)))
+    show = progress and sys.stderr.isatty()
+    start = time.perf_counter()
+    step = 0
+    with _gravity(model, gravity), spine.active(), tqdm(
+        total=n_steps, disable=not show, unit="step", desc=f"{spine.region} {load.mode}"
+    ) as bar:
+        mujoco.mj_forward(model, data)
+        recorder.record(data)
+        try:
+            for step in range(1, n_steps + 1):
+                bound.apply(data)
+                mujoco.mj_step(model, data)
+                _check(model, data)
+                if step % every == 0 or step == n_steps:
+                    recorder.record(data)
+                    bar.update(every)
+                    bar.set_postfix(t=f"{data.time:.3f}s")
+                    if stop is not None and stop(recorder):
+                        break
+        except NumericalError as err:
+            partial = recorder.run(load, step, time.perf_counter() - start, gravity)
+            raise SimulationError(str(err), partial) from None
+    return recorder.run(load, step, time.perf_counter() - start, gravity)

@@ -1,0 +1,212 @@
+import csv
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.ligaments import (
+    check_parameters,
+    elastic_force,
+    load_materials,
+    pretension_rest_length,
+    strain,
+)
+from spine_mj.ligaments.materials import table_path
+
+FITS = Path(__file__).resolve().parents[2] / "spine_mj" / "data" / "fits"
+
+LOWER = ["C2_C3", "C3_C4", "C4_C5", "C5_C6", "C6_C7", "C7_T1"]
+CERVICAL_49 = (
+    [f"{t}_{lv}" for lv in LOWER for t in ("ALL", "PLL", "LF", "ISL")]
+    + [f"CL_{lv}_{s}" for lv in LOWER for s in "lr"]
+    + ["TL_C1", "AL_C0_C2_l", "AL_C0_C2_r", "APL_C0_C2", "TM_C0_C2", "AAOM_C0_C1", "PAOM_C0_C1"]
+    + ["AAAM_C1_C2", "PAAM_C1_C2", "CL_C0_C1_l", "CL_C0_C1_r", "CL_C1_C2_l", "CL_C1_C2_r"]
+)
+LUMBAR_35 = [
+    name
+    for lv in ("L1_L2", "L2_L3", "L3_L4", "L4_L5", "L5_S1")
+    for name in (
+        f"ALL_{lv}",
+        f"PLL_{lv}",
+        f"LF_{lv}",
+        f"ISL_{lv}",
+        f"SSL_{lv}",
+        f"CL_{lv}_l",
+        f"CL_{lv}_r",
+    )
+]
+
+
+def raw_rows(region):
+    with open(table_path(region), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.mark.parametrize(("region", "names"), [("cervical", CERVICAL_49), ("lumbar", LUMBAR_35)])
+def test_tables_cover_the_paper_ligaments(region, names):
+    assert len(names) == {"cervical": 49, "lumbar": 35}[region]
+    table = load_materials(region)
+    m = table.select(names)
+    assert m.keys == tuple(names) and len(m) == len(names)
+    check_parameters(
+        m.keys, m.stiffness, m.reference_length, m.toe_strain, m.failure_strain, m.damping
+    )
+    # every table entry is used by some ligament
+    assert {n.removesuffix("_l").removesuffix("_r") for n in names} == set(table.keys)
+
+
+@pytest.mark.parametrize("region", ["cervical", "lumbar"])
+def test_si_conversion_and_values(region):
+    rows = raw_rows(region)
+    m = load_materials(region)
+    first = rows[0]
+    key = f"{first['ligament_type']}_{first['levels'].split(';')[0].replace('-', '_')}"
+    i = m.keys.index(key)
+    assert m.stiffness[i] == float(first["stiffness_N_per_m"])
+    assert m.reference_length[i] == pytest.approx(float(first["reference_length_mm"]) * 1e-3)
+    assert m.toe_strain[i] == float(first["toe_strain_1"])
+    assert isinstance(m.stiffness, np.ndarray) and m.stiffness.shape == (len(m),)
+
+
+def test_pretensions_and_side_lookup():
+    m = load_materials("cervical").select(["ALL_C5_C6", "PLL_C5_C6", "LF_C5_C6", "CL_C5_C6_l"])
+    np.testing.assert_array_equal(m.pretension, [1.8, 3.0, 18.0, 0.0])
+    lum = load_materials("lumbar").select(["ALL_L4_L5", "PLL_L4_L5", "LF_L4_L5", "SSL_L4_L5"])
+    np.testing.assert_array_equal(lum.pretension, [1.8, 3.0, 18.0, 0.0])
+
+
+@pytest.mark.parametrize(("region", "names"), [("cervical", CERVICAL_49), ("lumbar", LUMBAR_35)])
+def test_table_pretension_is_carried_below_failure(region, names):
+    m = load_materials(region).select(names)
+    l0 = pretension_rest_length(
+        m.reference_length,
+        stiffness=m.stiffness,
+        toe_strain=m.toe_strain,
+        pretension=m.pretension,
+        failure_strain=m.failure_strain,
+    )
+    f = elastic_force(
+        strain(m.reference_length, l0),
+        stiffness=m.stiffness,
+        rest_length=l0,
+        toe_strain=m.toe_strain,
+        failure_strain=m.failure_strain,
+    )
+    np.testing.assert_allclose(f, m.pretension, rtol=1e-9, atol=1e-12)
+
+
+def test_select_lists_every_missing_name():
+    with pytest.raises(InputError) as err:
+        load_materials("cervical").select(["ALL_C5_C6", "XYZ_C5_C6", "ALL_C9_C10_l"])
+    msg = str(err.value)
+    assert "2 name(s)" in msg and "XYZ_C5_C6" in msg and "ALL_C9_C10_l" in msg
+
+
+@pytest.mark.parametrize("region", ["cervical", "lumbar"])
+def test_fit_script_output_equals_table(region):
+    script = FITS / f"fit_{region}_ligaments.py"
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, check=True)
+    assert out.stdout == table_path(region).read_text()
+
+
+def load_script(name):
+    spec = importlib.util.spec_from_file_location(name, FITS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_fit_recovers_known_parameters():
+    fit = load_script("fit_cervical_ligaments")
+    d = np.arange(0.25, 5.01, 0.25)  # mm
+    k, d_b = 120.0, 1.3  # N/mm, mm; the law with L0 = 10 mm, eps_B = 0.13
+    f = elastic_force(
+        d / 10.0, stiffness=k * 1e3, rest_length=0.01, toe_strain=d_b / 10.0, failure_strain=np.inf
+    )
+    k_fit, d_b_fit, rms = fit.fit_toe_linear(d, f)
+    assert k_fit == pytest.approx(k, rel=1e-9) and d_b_fit == pytest.approx(d_b, abs=1e-9)
+    assert rms < 1e-9
+
+
+def test_barrett_assembly_reproduces_tabulated_corners():
+    fit = load_script("fit_cervical_ligaments")
+    fr = fit.frames()
+    # literature.md 1.2: T1 anterior-inferior corner (local 0, 16.9, 0) at global (15.9, -5.9) mm,
+    # C0-C1 COR (skull local 0, -94.4, -70.2) at global (18.3, 133.1) mm
+    np.testing.assert_allclose(
+        fit.to_global(fr["T1"], np.array([0, 16.9, 0]))[1:], [15.9, -5.9], atol=0.06
+    )
+    np.testing.assert_allclose(
+        fit.to_global(fr["skull"], np.array([0, -94.4, -70.2]))[1:], [18.3, 133.1], atol=0.15
+    )
+
+
+BASE = (
+    "ligament_type,region,levels,stiffness_N_per_m,toe_strain_1,failure_strain_1,damping_s,"
+    "pretension_N,reference_length_mm,source\n"
+)
+GOOD_ROW = "ALL,cervical,C2-C3;C3-C4,100000,0.1,0.4,0.001,1.8,9.0,test\n"
+
+
+def write(tmp_path, text, name="bad.csv"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_good_tmp_table(tmp_path):
+    m = load_materials("cervical", write(tmp_path, BASE + GOOD_ROW, "good.csv"))
+    assert m.keys == ("ALL_C2_C3", "ALL_C3_C4")
+    np.testing.assert_allclose(m.reference_length, [0.009, 0.009], rtol=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("row", "field"),
+    [
+        ("ALL,cervical,C2-C3,abc,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,-5,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,0,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,nan,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,1e5,0,0.4,0.001,1.8,9.0,x", "toe_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,inf,inf,0.001,1.8,9.0,x", "toe_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.4,0.4,0.001,1.8,9.0,x", "failure_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.4,0.2,0.001,1.8,9.0,x", "failure_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,-0.001,1.8,9.0,x", "damping_s"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,-1,9.0,x", "pretension_N"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,0,x", "reference_length_mm"),
+        ("ALL,lumbar,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "region"),
+        ("ALL,cervical,C2C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "levels"),
+        ("all,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "ligament_type"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,", "source"),
+    ],
+)
+def test_bad_row_names_file_row_and_field(tmp_path, row, field):
+    path = write(tmp_path, BASE + GOOD_ROW + row + "\n")
+    with pytest.raises(InputError) as err:
+        load_materials("cervical", path)
+    msg = str(err.value)
+    assert "bad.csv" in msg and "row 3" in msg and f"field {field}" in msg
+
+
+def test_unknown_and_missing_column(tmp_path):
+    header = BASE.replace("damping_s", "dampning_s")
+    with pytest.raises(InputError, match=r"bad\.csv: row 1.*dampning_s.*damping_s"):
+        load_materials("cervical", write(tmp_path, header + GOOD_ROW))
+
+
+def test_short_row_duplicate_key_empty_file_and_region(tmp_path):
+    with pytest.raises(InputError, match="row 2: expected 10 fields"):
+        load_materials("cervical", write(tmp_path, BASE + "ALL,cervical,C2-C3,1e5\n"))
+    dup = BASE + GOOD_ROW + "ALL,cervical,C3-C4,1e5,0.1,0.4,0.001,1.8,9.0,x\n"
+    with pytest.raises(InputError, match="row 3: duplicate key ALL_C3_C4 \\(also row 2\\)"):
+        load_materials("cervical", write(tmp_path, dup))
+    with pytest.raises(InputError, match="no rows"):
+        load_materials("cervical", write(tmp_path, BASE))
+    with pytest.raises(InputError, match="region"):
+        load_materials("thoracic")
+    with pytest.raises(InputError, match="cannot read"):
+        load_materials("cervical", tmp_path / "missing.csv")
