@@ -58,12 +58,19 @@ def _body(seg: Segment) -> trimesh.Trimesh:
         np.linalg.norm(c["anterior-inferior"] - c["posterior-inferior"])
         + np.linalg.norm(c["anterior-superior"] - c["posterior-superior"])
     )
-    body = _rod(bottom, top, 0.5)
-    centre = 0.5 * (top + bottom)
-    body.apply_translation(-centre)
-    body.apply_scale([depth, seg.width, 1.0])
-    body.apply_translation(centre)
-    return body
+    return _elliptic_cylinder(bottom, top, depth, seg.width)
+
+
+def _elliptic_cylinder(p0: np.ndarray, p1: np.ndarray, depth: float, width: float):
+    """Elliptic cylinder from p0 to p1 with x extent ``depth`` and y extent ``width`` (sagittal
+    axis: the cylinder is tilted about y only)."""
+    axis = p1 - p0
+    mesh = trimesh.creation.cylinder(radius=0.5, height=1.0, sections=2 * SECTIONS)
+    mesh.apply_scale([depth, width, float(np.linalg.norm(axis))])
+    angle = float(np.arctan2(axis[0], axis[2]))
+    mesh.apply_transform(trimesh.transformations.rotation_matrix(angle, [0.0, 1.0, 0.0]))
+    mesh.apply_translation(0.5 * (p0 + p1))
+    return mesh
 
 
 def _posterior_arch(seg: Segment) -> list[trimesh.Trimesh]:

@@ -18,13 +18,23 @@ from spine_mj.xml import model_path
 
 
 class ForceElement(Protocol):
-    """What the passive dispatcher needs of a force element (bushings, ligaments, contacts...)."""
+    """What the passive dispatcher needs of a force element (bushings, ligaments, contacts...).
+
+    ``apply`` may run several times per step (RK4 stages) and must not change any state. Elements
+    with evolving state (contact impact velocity, FE history) also define
+    ``commit(model, data) -> None``, which the stepping loop calls once after every accepted step,
+    with positions, ``subtree_com`` and ``cvel`` recomputed at the accepted state.
+    """
+
+    names: tuple[str, ...]
+    """One name per item (level, ligament, contact), in the order of the observed arrays."""
 
     def apply(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Adds this element's generalised forces to ``data.qfrc_passive``."""
+        """Adds this element's generalised forces to ``data.qfrc_passive`` (never assigns)."""
 
     def observe(self, data: mujoco.MjData) -> dict:
-        """Arrays worth recording at the current state."""
+        """Arrays worth recording at the current state, first axis = items, SI units in the key
+        (``force_N``, ``strain_1``)."""
 
 
 @dataclasses.dataclass

@@ -42,7 +42,7 @@ class Bushings:
         return cls(pairs, table.stiffness, table.damping, scatter)
 
     @property
-    def levels(self) -> tuple[str, ...]:
+    def names(self) -> tuple[str, ...]:
         """Level names."""
         return self.pairs.names
 
@@ -64,7 +64,7 @@ class Bushings:
         fm = np.einsum("nij,nkj->nki", pose.frame, np.stack([force, moment], axis=1))
         wrench = np.concatenate([fm, -fm])
         points = np.concatenate([pose.point, pose.point])
-        self.scatter.add(model, data, wrench[:, 0], wrench[:, 1], points, data.qfrc_passive)
+        self.scatter.add(data, wrench[:, 0], wrench[:, 1], points, data.qfrc_passive)
 
     def observe(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Per-level force [N] and moment [N m] on the superior body, in the pair frames."""

@@ -1,4 +1,11 @@
-"""Scattering point wrenches on bodies into generalised forces."""
+"""Scattering point wrenches on bodies into generalised forces, vectorised.
+
+A force F at point p plus a torque t on body b does the power F . v(p) + t . omega_b. With MuJoCo's
+com-based motion subspace ``cdof`` (rotation; translation at the tree root's ``subtree_com`` c),
+the generalised force of dof i is cdof_i . (sum over the bodies of the subtree of dof i's body of
+[t + (p - c) x F, F]). Summing over subtrees is one constant matrix product, so scattering any
+number of wrenches costs a handful of numpy operations and no Python loop.
+"""
 
 from __future__ import annotations
 
@@ -12,57 +19,54 @@ from spine_mj.kinematics import cross
 
 @dataclasses.dataclass(frozen=True)
 class WrenchScatter:
-    """Adds wrenches acting on a fixed list of bodies to a generalised-force vector.
-
-    Contributions are first summed per body (force, and torque about the body's centre of mass),
-    then each moving body gets one ``mj_applyFT`` call: the Python cost scales with the number of
-    bodies, not with the number of force elements.
+    """Adds wrenches acting on a fixed list of K bodies to a generalised-force vector.
 
     Attributes:
-        body: (K,) body id of each contribution slot.
-        unique: (B,) the distinct moving bodies among ``body``.
-        slot: (K,) index into ``unique`` of each slot (-1 for bodies welded to the world).
-        sum_matrix: (B, K) 0/1 matrix summing the slots of each moving body.
+        body: (K,) body id of each slot.
+        root: (K,) id of the tree root of each slot's body.
+        dof_body: (nv,) body of every dof.
+        subtree_sum: (nbody, K) 1 where slot k's body lies in the subtree of body j.
     """
 
     body: np.ndarray
-    unique: np.ndarray
-    slot: np.ndarray
-    sum_matrix: np.ndarray
+    root: np.ndarray
+    dof_body: np.ndarray
+    subtree_sum: np.ndarray
 
     @classmethod
     def bind(cls, model: mujoco.MjModel, body: np.ndarray) -> WrenchScatter:
-        """Prepares scattering onto ``body`` (K,) ids; bodies without dofs are dropped."""
+        """Prepares scattering onto ``body`` (K,) ids."""
         body = np.asarray(body, dtype=int)
-        moving = model.body_weldid[body] != 0  # welded to the world: no effect on qfrc
-        unique = np.unique(body[moving])
-        slot = np.full(len(body), -1)
-        slot[moving] = np.searchsorted(unique, body[moving])
-        sum_matrix = (slot[None, :] == np.arange(len(unique))[:, None]).astype(float)
-        return cls(body, unique, slot, sum_matrix)
+        in_subtree = np.zeros((model.nbody, len(body)))
+        for k, b in enumerate(body):  # bind time only: walk each slot's ancestors
+            while b > 0:
+                in_subtree[b, k] = 1.0
+                b = model.body_parentid[b]
+        return cls(body, model.body_rootid[body].copy(), model.dof_bodyid.copy(), in_subtree)
+
+    def generalized(
+        self, data: mujoco.MjData, force: np.ndarray, torque: np.ndarray, point: np.ndarray
+    ) -> np.ndarray:
+        """The generalised force (nv,) of K wrenches.
+
+        Args:
+            data: the data (``cdof`` and ``subtree_com`` must be current, as in the callback).
+            force: (K, 3) world forces [N] on the slot bodies.
+            torque: (K, 3) world torques [N m].
+            point: (K, 3) world points where the forces act [m].
+        """
+        lever = point - data.subtree_com[self.root]
+        wrench = np.concatenate([torque + cross(lever, force), force], axis=1)
+        per_body = self.subtree_sum @ wrench
+        return np.einsum("ij,ij->i", data.cdof, per_body[self.dof_body])
 
     def add(
         self,
-        model: mujoco.MjModel,
         data: mujoco.MjData,
         force: np.ndarray,
         torque: np.ndarray,
         point: np.ndarray,
         target: np.ndarray,
     ) -> None:
-        """Adds the wrenches to ``target`` (nv,).
-
-        Args:
-            model: the model.
-            data: its data (positions must be current).
-            force: (K, 3) world forces [N] on the slot bodies.
-            torque: (K, 3) world torques [N m].
-            point: (K, 3) world points where the forces act [m].
-            target: (nv,) generalised-force vector to add to (e.g. ``data.qfrc_passive``).
-        """
-        centres = data.xipos[self.unique]
-        lever = point - data.xipos[self.body]
-        total_f = self.sum_matrix @ force
-        total_t = self.sum_matrix @ (torque + cross(lever, force))
-        for i, b in enumerate(self.unique):
-            mujoco.mj_applyFT(model, data, total_f[i], total_t[i], centres[i], int(b), target)
+        """Adds the generalised force of the wrenches to ``target`` (e.g. ``data.qfrc_passive``)."""
+        target += self.generalized(data, force, torque, point)

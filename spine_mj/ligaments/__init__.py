@@ -1,4 +1,5 @@
-"""Ligaments: the seed paper's nonlinear viscoelastic law (eq 10-19) and the material tables."""
+"""Ligaments: the seed paper's nonlinear viscoelastic law (eq 10-19), the material tables, the
+viapoint paths as MuJoCo spatial tendons and the bound passive-force element."""
 
 from spine_mj.ligaments.law import (
     PRETENSION_N,
@@ -11,14 +12,21 @@ from spine_mj.ligaments.law import (
     strain_rate,
 )
 from spine_mj.ligaments.materials import LigamentMaterials, load_materials
+from spine_mj.ligaments.passive import Ligaments, bind_ligaments
+from spine_mj.ligaments.paths import LigamentPath, add_ligaments, ligament_paths
 
 __all__ = [
     "PRETENSION_N",
     "LigamentMaterials",
+    "LigamentPath",
+    "Ligaments",
+    "add_ligaments",
+    "bind_ligaments",
     "check_parameters",
     "elastic_force",
     "elastic_stiffness",
     "ligament_force",
+    "ligament_paths",
     "load_materials",
     "pretension_rest_length",
     "strain",

@@ -37,7 +37,7 @@ class Run:
         body_quat: (T, B, 4) world orientations, MuJoCo order (w, x, y, z).
         elements: per force element, per observed quantity, (T, ...) arrays (e.g.
             ``elements["bushings"]["moment_Nm"]`` of shape (T, L, 3)).
-        element_levels: per force element, the level names of its rows.
+        element_names: per force element, the item names of its rows.
         timestep_s: integrator step [s].
         steps: integrator steps taken.
         wall_s: wall-clock time of the run [s].
@@ -54,7 +54,7 @@ class Run:
     body_pos_m: np.ndarray
     body_quat: np.ndarray
     elements: dict[str, dict[str, np.ndarray]]
-    element_levels: dict[str, tuple[str, ...]]
+    element_names: dict[str, tuple[str, ...]]
     timestep_s: float
     steps: int
     wall_s: float
@@ -114,7 +114,7 @@ class Recorder:
             }
             if self.rows
             else {},
-            element_levels={k: tuple(getattr(e, "levels", ())) for k, e in els.items()},
+            element_names={k: tuple(e.names) for k, e in els.items()},
             timestep_s=self.spine.model.opt.timestep,
             steps=steps,
             wall_s=wall,
@@ -132,14 +132,26 @@ def _gravity(model: mujoco.MjModel, on: bool) -> Iterator[None]:
         model.opt.gravity[:] = saved
 
 
-def _check(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+def sync(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    """Recomputes positions, ``subtree_com`` and ``cvel`` at the current (accepted) state.
+
+    After an RK4 ``mj_step`` these fields still hold the last stage's values. This does not call
+    the passive callback.
+    """
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)
+    mujoco.mj_comVel(model, data)
+
+
+def _check(model: mujoco.MjModel, data: mujoco.MjData, t_before: float) -> None:
     """Raises NumericalError naming the body and time of a MuJoCo instability or NaN."""
     warn = data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
     if warn.number > 0 or not np.all(np.isfinite(data.qpos)):
         dof = warn.lastinfo if warn.number > 0 else int(np.argmax(~np.isfinite(data.qvel)))
         body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.dof_bodyid[dof]))
         raise NumericalError(
-            f"simulation unstable at t = {data.time:.6f} s: non-finite acceleration at dof {dof} "
+            f"simulation unstable in the step from t = {t_before:.6f} s: non-finite acceleration "
+            f"at dof {dof} "
             f"(body {body})"
         )
 
@@ -153,6 +165,7 @@ def simulate(
     record_every_s: float = 1e-3,
     progress: bool = False,
     stop: Callable[[Recorder], bool] | None = None,
+    after_step: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None,
 ) -> Run:
     """Forward dynamics of ``spine`` under ``load`` from the neutral posture at rest.
 
@@ -164,6 +177,7 @@ def simulate(
         record_every_s: record interval [s].
         progress: show a progress bar on stderr (only if it is a terminal).
         stop: called after every record; the run ends early when it returns True.
+        after_step: called after every accepted step (after commits), may modify the state.
 
     Returns:
         The recorded :class:`Run`.
@@ -182,20 +196,33 @@ def simulate(
     recorder = Recorder(spine, SitePairs.bind(model, spine.levels))
     n_steps = int(round(duration_s / model.opt.timestep))
     every = max(1, int(round(record_every_s / model.opt.timestep)))
+    committers = [e for e in spine.elements.values() if hasattr(e, "commit")]
     show = progress and sys.stderr.isatty()
     start = time.perf_counter()
     step = 0
-    with _gravity(model, gravity), spine.active(), tqdm(
-        total=n_steps, disable=not show, unit="step", desc=f"{spine.region} {load.mode}"
-    ) as bar:
+    with (
+        _gravity(model, gravity),
+        spine.active(),
+        tqdm(
+            total=n_steps, disable=not show, unit="step", desc=f"{spine.region} {load.mode}"
+        ) as bar,
+    ):
         mujoco.mj_forward(model, data)
         recorder.record(data)
         try:
             for step in range(1, n_steps + 1):
                 bound.apply(data)
+                t_before = data.time
                 mujoco.mj_step(model, data)
-                _check(model, data)
-                if step % every == 0 or step == n_steps:
+                _check(model, data, t_before)
+                recording = step % every == 0 or step == n_steps
+                if committers or recording:
+                    sync(model, data)
+                for element in committers:
+                    element.commit(model, data)
+                if after_step is not None:
+                    after_step(model, data)
+                if recording:
                     recorder.record(data)
                     bar.update(every)
                     bar.set_postfix(t=f"{data.time:.3f}s")

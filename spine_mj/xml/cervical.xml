@@ -18,7 +18,7 @@
   <worldbody>
     <body name="T1" pos="0.00348787 0 0.00654655" quat="0.970195 0 0.242326 0">
       <inertial pos="-6.741e-06 0 4.9544e-05" quat="0.5 0.5 -0.5 0.5" mass="0.22" diaginertia="0.00043 0.00022 0.00022"/>
-      <geom name="T1_bone" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="T1"/>
+      <geom name="T1_bone" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="T1"/>
       <site name="C7_T1_inf" size="0.0015" pos="0.00738637 0 0.00801898" quat="0.99844 0 -0.055828 0" group="3" rgba="0.9 0.2 0.2 1"/>
       <body name="C7" pos="-0.00328306 0 0.017503" quat="0.99707 0 -0.0764922 0">
         <inertial pos="5.46e-07 0 4.9997e-05" quat="0.5 0.5 -0.5 0.5" mass="0.22" diaginertia="0.00043 0.00022 0.00022"/>
@@ -71,7 +71,7 @@
                   <joint name="C2_ty" type="slide" axis="0 1 0"/>
                   <joint name="C2_tz" type="slide"/>
                   <joint name="C2_rot" type="ball"/>
-                  <geom name="C2_bone" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="C2"/>
+                  <geom name="C2_bone" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="C2"/>
                   <site name="C1_C2_inf" size="0.0015" pos="-0.00431755 0 0.0183723" quat="0.999996 0 -0.00289218 0" group="3" rgba="0.9 0.2 0.2 1"/>
                   <site name="C2_C3_sup" size="0.0015" pos="0.00824577 0 -0.00806829" quat="0.999965 0 -0.0083242 0" group="3" rgba="0.9 0.2 0.2 1"/>
                   <body name="C1" pos="-0.0250419 0 0.00907985" quat="0.999983 0 -0.00578434 0">

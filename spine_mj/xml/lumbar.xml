@@ -23,7 +23,7 @@
         <joint name="L5_ty" type="slide" axis="0 1 0"/>
         <joint name="L5_tz" type="slide"/>
         <joint name="L5_rot" type="ball"/>
-        <geom name="L5_bone" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="L5"/>
+        <geom name="L5_bone" quat="1 0 0 0" type="mesh" contype="0" conaffinity="0" group="2" rgba="0.89 0.85 0.79 1" mesh="L5"/>
         <site name="L4_L5_inf" size="0.0015" pos="0.0172944 0 0.0117888" quat="0.999648 0 -0.0265122 0" group="3" rgba="0.9 0.2 0.2 1"/>
         <site name="L5_S1_sup" size="0.0015" pos="0.0141016 0 -0.0156055" quat="0.98705 0 0.160412 0" group="3" rgba="0.9 0.2 0.2 1"/>
         <body name="L4" pos="-0.00575118 0 0.0360813" quat="0.991402 0 -0.130851 0">

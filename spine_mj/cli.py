@@ -1,0 +1,225 @@
+"""The ``spine-mj`` command: a thin layer over the Python API.
+
+Bad input exits with code 2 and one line naming the field; a numerical failure exits with code 3 and
+one line saying where and when, after writing what was computed so far.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from spine_mj.errors import InputError, NumericalError, SpineError
+
+EXIT_INPUT = 2
+EXIT_NUMERICAL = 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports bad options in one line and exits with code 2."""
+
+    def error(self, message: str):  # noqa: D102
+        raise InputError(message)
+
+
+def _finite(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    from spine_mj.protocols.loads import MODES
+
+    p.add_argument("--region", default="cervical", help="cervical or lumbar (default cervical)")
+    p.add_argument("--mode", default="flexion", help=f"one of {', '.join(MODES)}")
+    p.add_argument("--moment", type=_finite, default=1.5, help="moment magnitude [N m]")
+    p.add_argument("--ramp", type=_finite, default=None, help="ramp time of the moment [s]")
+    p.add_argument("--compression", type=_finite, default=0.0, help="compressive force [N]")
+    p.add_argument("--gravity", action="store_true", help="gravity on (off by default)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``spine-mj``."""
+    parser = _Parser(prog="spine-mj", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sim = sub.add_parser("simulate", help="forward dynamics under a pure moment")
+    _common(sim)
+    sim.add_argument("--duration", type=_finite, default=0.4, help="simulated time [s]")
+    sim.add_argument("--out", type=Path, default=None, help="output folder")
+    sim.add_argument("--record-every", type=_finite, default=1e-3, help="record interval [s]")
+    sim.set_defaults(run=_simulate)
+    rom = sub.add_parser("rom", help="quasi-static range of motion per level")
+    _common(rom)
+    rom.add_argument("--tolerance", type=_finite, default=0.2, help="settling rate [deg/s]")
+    rom.add_argument("--max-time", type=_finite, default=3.0, help="give up after [s]")
+    rom.add_argument("--json", action="store_true", help="print JSON")
+    rom.set_defaults(run=_rom)
+    info = sub.add_parser("info", help="bodies, joints, force elements and sites of a model")
+    info.add_argument("--region", default="cervical")
+    info.add_argument("--json", action="store_true")
+    info.set_defaults(run=_info)
+    view = sub.add_parser("view", help="open the rerun recording of a run folder")
+    view.add_argument("folder", type=Path)
+    view.set_defaults(run=_view)
+    for module in _plugins():
+        module.register(sub)
+    return parser
+
+
+def _plugins() -> list:
+    """Subcommand modules of the other packages (each has ``register(subparsers)``)."""
+    mods = []
+    try:
+        from spine_mj.fe import command as fe_command
+    except ImportError:
+        return mods
+    mods.append(fe_command)
+    return mods
+
+
+def _load(args):
+    from spine_mj.model import load
+
+    return load(args.region, preload_N=args.compression)
+
+
+def _moment(args):
+    from spine_mj.protocols.loads import PureMoment
+
+    ramp = 0.1 if args.ramp is None else args.ramp
+    return PureMoment(args.mode, args.moment, ramp_s=ramp, compression_N=args.compression)
+
+
+def _simulate(args) -> int:
+    from spine_mj.protocols.simulate import SimulationError, simulate
+
+    load = _moment(args)
+    spine = _load(args)
+    out = args.out or Path("out") / f"{args.region}-{args.mode}"
+    try:
+        run = simulate(
+            spine,
+            load,
+            args.duration,
+            gravity=args.gravity,
+            record_every_s=args.record_every,
+            progress=not args.quiet,
+        )
+    except SimulationError as err:
+        if err.partial is not None and len(err.partial.time_s):
+            _write_run(err.partial, out)
+        raise
+    _write_run(run, out)
+    print(_table(run))
+    print(
+        f"wrote {out}/summary.json, timeseries.csv, run.rrd ({run.steps} steps, {run.wall_s:.1f} s)"
+    )
+    return 0
+
+
+def _write_run(run, out: Path) -> None:
+    from spine_mj.results import write_summary, write_timeseries
+    from spine_mj.viz.recording import write_recording
+
+    out.mkdir(parents=True, exist_ok=True)
+    write_summary(run, out / "summary.json")
+    write_timeseries(run, out / "timeseries.csv")
+    write_recording(run, out / "run.rrd")
+
+
+def _table(run) -> str:
+    from spine_mj.results import summary
+
+    s = summary(run)
+    lines = [
+        f"{s['region']} {s['mode']} {s['moment_Nm']:g} N m, {s['duration_s']:.3f} s, "
+        f"rotation about {s['rotation_axis']} [deg]",
+        f"{'level':<8}{'final':>10}{'peak':>10}{'at [s]':>9}",
+    ]
+    for level, v in s["levels"].items():
+        lines.append(
+            f"{level:<8}{v['final_rotation_deg']:>10.3f}{v['peak_rotation_deg']:>10.3f}"
+            f"{v['peak_time_s']:>9.3f}"
+        )
+    return "\n".join(lines)
+
+
+def _rom(args) -> int:
+    from spine_mj.protocols.rom import range_of_motion
+
+    spine = _load(args)
+    ramp = 0.2 if args.ramp is None else args.ramp
+    result = range_of_motion(
+        spine,
+        args.mode,
+        args.moment,
+        ramp_s=ramp,
+        rate_tol_deg_s=args.tolerance,
+        max_time_s=args.max_time,
+        gravity=args.gravity,
+        compression_N=args.compression,
+        progress=not args.quiet and not args.json,
+    )
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+        return 0
+    print(f"{result.region} {result.mode} {result.moment_Nm:g} N m (settled: {result.settled})")
+    for level, deg in result.levels_deg.items():
+        print(f"{level:<8}{deg:>10.3f} deg")
+    return 0
+
+
+def _info(args) -> int:
+    from spine_mj.info import model_info
+
+    info = model_info(args.region)
+    if args.json:
+        print(json.dumps(info, indent=2))
+        return 0
+    for key, value in info.items():
+        if isinstance(value, dict) and "count" in value:
+            print(f"{key:<12}{value['count']:>4}  {', '.join(value['names'])}")
+        else:
+            print(f"{key:<12}{value}")
+    return 0
+
+
+def _view(args) -> int:
+    path = args.folder / "run.rrd"
+    if not path.is_file():
+        raise InputError(f"{path}: no recording (run `spine-mj simulate --out {args.folder}`)")
+    viewer = shutil.which("rerun")
+    has_display = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    if viewer is None or not has_display:
+        print(f"no display here: open the recording with `rerun {path}` on a machine with one")
+        return 0
+    return subprocess.call([viewer, str(path)])
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``spine-mj``; returns the exit code."""
+    try:
+        args = build_parser().parse_args(argv)
+        return args.run(args)
+    except InputError as err:
+        print(f"spine-mj: error: {err}", file=sys.stderr)
+        return EXIT_INPUT
+    except NumericalError as err:
+        print(f"spine-mj: numerical failure: {err}", file=sys.stderr)
+        return EXIT_NUMERICAL
+    except SpineError as err:
+        print(f"spine-mj: error: {err}", file=sys.stderr)
+        return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,152 @@
+"""Quasi-static range of motion: ramp a pure moment, hold it until the spine stops moving.
+
+While the moment is held, kinetic damping (dynamic relaxation) removes the oscillation of the head
+or trunk on the soft upper levels: every time the kinetic energy passes a maximum, all velocities
+are set to zero. Every force element is left unchanged, so the end state is the static equilibrium
+of the model under the moment, reached in a fraction of the time free oscillation would take.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from spine_mj.errors import InputError
+from spine_mj.model import SpineModel
+from spine_mj.protocols.loads import PureMoment, mode_axis
+from spine_mj.protocols.simulate import Recorder, Run, simulate
+
+
+RECORD_S = 5e-3
+"""Record interval of ROM runs [s]."""
+SETTLE_WINDOW_S = 0.05
+"""The mean rotation rate over this window must fall below the tolerance [s]."""
+
+
+class KineticDamping:
+    """Zeroes all velocities whenever the kinetic energy passes a maximum (after ``start_s``)."""
+
+    def __init__(self, start_s: float):
+        self.start_s = start_s
+        self.previous = 0.0
+        self.rising = False
+        self.resets = 0
+        self._mv: np.ndarray | None = None
+
+    def __call__(self, model, data) -> None:
+        """Called after every accepted step."""
+        if data.time < self.start_s:
+            return
+        if self._mv is None:
+            self._mv = np.zeros(model.nv)
+        mujoco.mj_mulM(model, data, self._mv, data.qvel)
+        energy = 0.5 * float(data.qvel @ self._mv)
+        if self.rising and energy < self.previous:
+            data.qvel[:] = 0.0
+            self.resets += 1
+            energy = 0.0
+        self.rising = energy > self.previous
+        self.previous = energy
+
+
+@dataclasses.dataclass(frozen=True)
+class RangeOfMotion:
+    """Per-level rotation at quasi-static equilibrium under a pure moment.
+
+    Attributes:
+        region: ``cervical`` or ``lumbar``.
+        mode: loading mode.
+        moment_Nm: applied moment magnitude [N m].
+        levels_deg: level name -> rotation about the mode's anatomical axis from neutral [deg]
+            (flexion +, extension -; lateral bending about x; axial rotation about z).
+        settled: whether the rotation rate fell below the tolerance before ``max_time_s``.
+        time_s: simulated time at the end [s].
+        run: the underlying recorded run.
+    """
+
+    region: str
+    mode: str
+    moment_Nm: float
+    levels_deg: dict[str, float]
+    settled: bool
+    time_s: float
+    run: Run
+
+    def to_json(self) -> dict:
+        """The JSON shape of ``spine-mj rom --json``."""
+        return {
+            "region": self.region,
+            "mode": self.mode,
+            "moment_Nm": self.moment_Nm,
+            "levels": self.levels_deg,
+            "settled": self.settled,
+            "time_s": self.time_s,
+        }
+
+
+def range_of_motion(
+    spine: SpineModel,
+    mode: str,
+    moment_Nm: float,
+    *,
+    ramp_s: float = 0.2,
+    rate_tol_deg_s: float = 0.2,
+    max_time_s: float = 3.0,
+    gravity: bool = False,
+    compression_N: float = 0.0,
+    progress: bool = False,
+) -> RangeOfMotion:
+    """Quasi-static ROM: ramp the moment over ``ramp_s``, hold until every level turns slower than
+    ``rate_tol_deg_s`` about the mode axis (or ``max_time_s`` is reached).
+
+    Args:
+        spine: the model.
+        mode: ``flexion``, ``extension``, ``lateral-bending`` or ``axial-rotation``.
+        moment_Nm: moment magnitude [N m] (finite, >= 0).
+        ramp_s: ramp duration [s].
+        rate_tol_deg_s: settling tolerance on the rotation rate [deg/s] (> 0).
+        max_time_s: give up holding at this time [s] (> ramp_s).
+        gravity: gravity on or off (off, as in in-vitro pure-moment tests, by default).
+        compression_N: optional compressive force on the top body [N].
+        progress: progress bar on a terminal.
+
+    Returns:
+        The :class:`RangeOfMotion`.
+    """
+    axis, _ = mode_axis(mode)
+    if not (np.isfinite(rate_tol_deg_s) and rate_tol_deg_s > 0):
+        raise InputError(f"rate_tol_deg_s: expected a finite number > 0, got {rate_tol_deg_s!r}")
+    if not (np.isfinite(max_time_s) and max_time_s > ramp_s):
+        raise InputError(f"max_time_s: expected a finite number > ramp_s, got {max_time_s!r}")
+    load = PureMoment(mode, moment_Nm, ramp_s=ramp_s, compression_N=compression_N)
+
+    def settled(rec: Recorder) -> bool:
+        rows = rec.rows
+        back = int(round(SETTLE_WINDOW_S / RECORD_S))
+        if len(rows) <= back or rows[-1 - back]["t"] < ramp_s:
+            return False
+        change = np.abs(rows[-1]["rot"][:, axis] - rows[-1 - back]["rot"][:, axis])
+        return bool(np.degrees(change).max() / SETTLE_WINDOW_S < rate_tol_deg_s)
+
+    run = simulate(
+        spine,
+        load,
+        max_time_s,
+        gravity=gravity,
+        record_every_s=RECORD_S,
+        progress=progress,
+        stop=settled,
+        after_step=KineticDamping(start_s=ramp_s),
+    )
+    final = run.rotation_deg(axis)[-1]
+    return RangeOfMotion(
+        region=spine.region,
+        mode=mode,
+        moment_Nm=float(moment_Nm),
+        levels_deg={lv: float(v) for lv, v in zip(run.levels, final)},
+        settled=bool(run.time_s[-1] < max_time_s - 1e-9),
+        time_s=float(run.time_s[-1]),
+        run=run,
+    )

@@ -1,0 +1,69 @@
+"""Writing runs to disk: ``summary.json`` and ``timeseries.csv``."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+
+from spine_mj.protocols.loads import mode_axis
+from spine_mj.protocols.simulate import Run
+
+AXES = ("x", "y", "z")
+
+
+def summary(run: Run) -> dict:
+    """A JSON-ready summary: load, integration, per-level rotation, per-element peaks."""
+    axis, _ = mode_axis(run.load.mode)
+    rot = run.rotation_deg(axis)
+    peak_index = np.argmax(np.abs(rot), axis=0)
+    return {
+        "region": run.region,
+        "mode": run.load.mode,
+        "moment_Nm": run.load.moment_Nm,
+        "ramp_s": run.load.ramp_s,
+        "compression_N": run.load.compression_N,
+        "gravity": run.gravity,
+        "duration_s": float(run.time_s[-1]),
+        "timestep_s": run.timestep_s,
+        "steps": run.steps,
+        "wall_s": round(run.wall_s, 3),
+        "rotation_axis": AXES[axis],
+        "levels": {
+            lv: {
+                "final_rotation_deg": float(rot[-1, i]),
+                "peak_rotation_deg": float(rot[peak_index[i], i]),
+                "peak_time_s": float(run.time_s[peak_index[i]]),
+            }
+            for i, lv in enumerate(run.levels)
+        },
+        "elements": {name: _peaks(run, name) for name in run.elements},
+    }
+
+
+def _peaks(run: Run, element: str) -> dict:
+    """Per item, the peak magnitude of every observed quantity (vectors: Euclidean norm)."""
+    out: dict[str, dict[str, float]] = {}
+    for quantity, series in run.elements[element].items():
+        mags = np.linalg.norm(series, axis=2) if series.ndim == 3 else np.abs(series)
+        for i, item in enumerate(run.element_names[element]):
+            out.setdefault(item, {})[f"peak_{quantity}"] = float(mags[:, i].max())
+    return out
+
+
+def write_summary(run: Run, path: Path) -> None:
+    """Writes :func:`summary` as indented JSON."""
+    Path(path).write_text(json.dumps(summary(run), indent=2) + "\n")
+
+
+def write_timeseries(run: Run, path: Path) -> None:
+    """Writes time and the three rotation-vector components of every level [deg] as CSV."""
+    header = ["time_s"] + [f"{lv}_r{a}_deg" for lv in run.levels for a in AXES]
+    rows = np.degrees(run.rotation_rad).reshape(len(run.time_s), -1)
+    with Path(path).open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(header)
+        for t, row in zip(run.time_s, rows):
+            writer.writerow([f"{t:.6f}"] + [f"{v:.6g}" for v in row])

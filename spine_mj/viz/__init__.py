@@ -1,0 +1,1 @@
+"""Visualisation from recorded arrays (rerun). Imported only where used; the core never imports it."""

@@ -1,0 +1,75 @@
+"""A rerun recording of a run: vertebra meshes posed over ``sim_time``, per-level rotations and the
+force elements' series, all written from the arrays of a :class:`~spine_mj.protocols.simulate.Run`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import trimesh
+
+from spine_mj.meshes import MESH_DIR, mesh_file
+from spine_mj.protocols.loads import mode_axis
+from spine_mj.protocols.simulate import Run
+
+BONE = (227, 217, 201)
+
+
+def write_recording(run: Run, path: Path, *, mesh_dir: Path = MESH_DIR) -> Path:
+    """Writes ``run`` as a rerun ``.rrd`` file and returns its path.
+
+    Entities: ``world/<body>`` (transform over ``sim_time``) with a static ``bone`` mesh,
+    ``rotation/<level>`` (rotation about the mode's axis, deg), and ``<element>/<quantity>/<item>``
+    for every scalar or vector observation of the force elements (vectors as their component on
+    the mode's axis for moments, as magnitudes otherwise).
+    """
+    path = Path(path)
+    rec = rr.RecordingStream("spine_mj", recording_id=f"{run.region}-{run.load.mode}")
+    rec.save(path)
+    rec.set_log_time_enabled(False)
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    times = rr.TimeColumn("sim_time", duration=run.time_s)
+    for b, body in enumerate(run.bodies):
+        mesh = trimesh.load(mesh_dir / mesh_file(run.region, body), force="mesh")
+        rec.log(
+            f"world/{body}/bone",
+            rr.Mesh3D(
+                vertex_positions=mesh.vertices,
+                triangle_indices=mesh.faces,
+                vertex_normals=mesh.vertex_normals,
+                albedo_factor=BONE,
+            ),
+            static=True,
+        )
+        quat_xyzw = run.body_quat[:, b][:, [1, 2, 3, 0]]
+        rec.send_columns(
+            f"world/{body}",
+            indexes=[times],
+            columns=rr.Transform3D.columns(translation=run.body_pos_m[:, b], quaternion=quat_xyzw),
+        )
+    axis, _ = mode_axis(run.load.mode)
+    for i, level in enumerate(run.levels):
+        _series(rec, f"rotation/{level}", times, run.rotation_deg(axis)[:, i], f"{level} deg")
+    for element, quantities in run.elements.items():
+        for quantity, series in quantities.items():
+            values = _scalar(quantity, series, axis)
+            for i, item in enumerate(run.element_names[element]):
+                _series(rec, f"{element}/{quantity}/{item}", times, values[:, i], item)
+    rec.flush()
+    rec.disconnect()
+    return path
+
+
+def _scalar(quantity: str, series: np.ndarray, axis: int) -> np.ndarray:
+    if series.ndim == 2:
+        return series
+    if quantity.startswith("moment"):
+        return series[:, :, axis]
+    return np.linalg.norm(series, axis=2)
+
+
+def _series(rec: rr.RecordingStream, entity: str, times, values: np.ndarray, name: str) -> None:
+    rec.log(entity, rr.SeriesLines(names=[name]), static=True)
+    rec.send_columns(entity, indexes=[times], columns=rr.Scalars.columns(scalars=values))

@@ -1,0 +1,29 @@
+"""Shared fixtures: every test must leave MuJoCo's global passive callback unset."""
+
+import os
+
+import mujoco
+import pytest
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+@pytest.fixture(autouse=True)
+def passive_callback_is_unset():
+    assert mujoco.get_mjcb_passive() is None, "mjcb_passive was set before the test"
+    yield
+    assert mujoco.get_mjcb_passive() is None, "the test left mjcb_passive installed"
+
+
+@pytest.fixture(scope="session")
+def cervical():
+    from spine_mj.model import load
+
+    return load("cervical")
+
+
+@pytest.fixture(scope="session")
+def lumbar():
+    from spine_mj.model import load
+
+    return load("lumbar")

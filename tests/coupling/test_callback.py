@@ -1,0 +1,98 @@
+import mujoco
+import numpy as np
+import pytest
+
+from spine_mj.coupling import callback
+from spine_mj.coupling.callback import compile_spec, passive_forces
+
+XML = """<mujoco><worldbody><body name="b"><joint name="j" type="slide" axis="0 0 1"/>
+<geom type="sphere" size="0.1" mass="1"/></body></worldbody></mujoco>"""
+
+
+def model():
+    return mujoco.MjModel.from_xml_string(XML)
+
+
+def push(value):
+    def forces(m, d):
+        d.qfrc_passive[0] += value
+
+    return forces
+
+
+def test_dispatches_by_model_and_adds():
+    a, b = model(), model()
+    da, db = mujoco.MjData(a), mujoco.MjData(b)
+    a.dof_damping[0] = 2.0
+    da.qvel[0] = 1.0
+    with passive_forces(a, push(5.0)):
+        mujoco.mj_forward(a, da)
+        mujoco.mj_forward(b, db)
+    assert da.qfrc_passive[0] == pytest.approx(5.0 - 2.0)  # added to MuJoCo's own damping
+    assert db.qfrc_passive[0] == 0.0  # other models get nothing
+    assert mujoco.get_mjcb_passive() is None
+
+
+def test_two_models_at_once_and_uninstall_after_the_last():
+    a, b = model(), model()
+    da, db = mujoco.MjData(a), mujoco.MjData(b)
+    with passive_forces(a, push(1.0)):
+        with passive_forces(b, push(2.0)):
+            mujoco.mj_forward(a, da)
+            mujoco.mj_forward(b, db)
+        assert callback.is_installed()
+    assert not callback.is_installed()
+    assert (da.qfrc_passive[0], db.qfrc_passive[0]) == (1.0, 2.0)
+
+
+def test_uninstalls_on_error_and_the_error_propagates():
+    a = model()
+
+    def boom(m, d):
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        with passive_forces(a, boom):
+            mujoco.mj_forward(a, mujoco.MjData(a))
+    assert mujoco.get_mjcb_passive() is None
+
+
+def test_compiling_while_active_works():
+    a = model()
+    with passive_forces(a, push(1.0)):
+        other = compile_spec(mujoco.MjSpec.from_string(XML))
+        assert callback.is_installed()
+        d = mujoco.MjData(a)
+        mujoco.mj_forward(a, d)
+        assert d.qfrc_passive[0] == 1.0
+    assert other.nv == 1
+
+
+def test_same_model_twice_is_refused():
+    a = model()
+    with passive_forces(a, push(1.0)):
+        with pytest.raises(RuntimeError, match="already active"):
+            with passive_forces(a, push(1.0)):
+                pass
+    assert mujoco.get_mjcb_passive() is None
+
+
+def test_a_foreign_callback_is_not_replaced():
+    a = model()  # compile first: MuJoCo cannot compile while a Python callback is installed
+    mujoco.set_mjcb_passive(lambda m, d: None)
+    try:
+        with pytest.raises(RuntimeError, match="another mjcb_passive"):
+            with passive_forces(a, push(1.0)):
+                pass
+    finally:
+        mujoco.set_mjcb_passive(None)
+
+
+def test_rk4_evaluates_the_forces_at_every_stage():
+    a = model()
+    a.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    calls = []
+    with passive_forces(a, lambda m, d: calls.append(d.time)):
+        mujoco.mj_step(a, mujoco.MjData(a))
+    assert len(calls) == 4
+    np.testing.assert_allclose(sorted(set(calls)), [0.0, a.opt.timestep / 2, a.opt.timestep])

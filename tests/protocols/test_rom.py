@@ -1,0 +1,72 @@
+import math
+
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.model import load
+from spine_mj.protocols.loads import MODES
+from spine_mj.protocols.rom import range_of_motion
+
+SIGN = {"flexion": 1, "extension": -1, "lateral-bending": 1, "axial-rotation": 1}
+
+
+@pytest.mark.parametrize("mode", list(MODES))
+@pytest.mark.parametrize(("region", "moment"), [("cervical", 1.0), ("lumbar", 4.0)])
+def test_rom_is_finite_and_correctly_signed(region, moment, mode, request):
+    spine = request.getfixturevalue(region)
+    rom = range_of_motion(spine, mode, moment)
+    assert rom.settled
+    assert list(rom.levels_deg) == list(spine.levels)
+    values = np.array(list(rom.levels_deg.values()))
+    assert np.all(np.isfinite(values))
+    assert np.all(SIGN[mode] * values > 0.05), rom.levels_deg
+    js = rom.to_json()
+    assert js["region"] == region and js["mode"] == mode and js["moment_Nm"] == moment
+    assert set(js["levels"]) == set(spine.levels)
+
+
+@pytest.mark.parametrize(
+    ("region", "moments"), [("lumbar", (2.0, 4.0, 8.0)), ("cervical", (0.5, 1.5))]
+)
+def test_rotation_grows_monotonically_with_the_moment(region, moments, request):
+    spine = request.getfixturevalue(region)
+    roms = [
+        np.array(list(range_of_motion(spine, "flexion", m).levels_deg.values())) for m in moments
+    ]
+    for smaller, larger in zip(roms, roms[1:]):
+        assert np.all(larger > smaller)
+
+
+def test_bushing_only_rom_matches_the_bushing_stiffness(lumbar):
+    # L1 is loaded by a pure moment; each level then carries it: rotation ~ M / k_ry.
+    rom = range_of_motion(lumbar, "flexion", 4.0, rate_tol_deg_s=0.05)
+    k = lumbar.elements["bushings"].stiffness[0, 4, 4]
+    expected = math.degrees(4.0 / k)
+    for value in rom.levels_deg.values():
+        assert value == pytest.approx(expected, rel=0.03)
+
+
+def test_halving_the_step_changes_the_rom_by_less_than_one_percent():
+    spine = load("lumbar")
+    coarse = range_of_motion(spine, "flexion", 4.0)
+    spine.model.opt.timestep /= 2
+    fine = range_of_motion(spine, "flexion", 4.0)
+    for level in spine.levels:
+        assert fine.levels_deg[level] == pytest.approx(coarse.levels_deg[level], rel=0.01)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"mode": "twist"}, "mode"),
+        ({"moment_Nm": -1.0}, "moment_Nm"),
+        ({"moment_Nm": float("nan")}, "moment_Nm"),
+        ({"rate_tol_deg_s": 0.0}, "rate_tol_deg_s"),
+        ({"max_time_s": 0.1}, "max_time_s"),
+    ],
+)
+def test_bad_rom_input(lumbar, kwargs, match):
+    args = {"mode": "flexion", "moment_Nm": 1.0} | kwargs
+    with pytest.raises(InputError, match=match):
+        range_of_motion(lumbar, args.pop("mode"), args.pop("moment_Nm"), **args)
