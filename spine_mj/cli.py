@@ -59,7 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.set_defaults(run=_simulate)
     rom = sub.add_parser("rom", help="quasi-static range of motion per level")
     _common(rom)
-    rom.add_argument("--tolerance", type=_finite, default=0.2, help="settling rate [deg/s]")
+    rom.add_argument("--tolerance", type=_finite, default=0.05, help="settling rate [deg/s]")
     rom.add_argument("--max-time", type=_finite, default=3.0, help="give up after [s]")
     rom.add_argument("--json", action="store_true", help="print JSON")
     rom.set_defaults(run=_rom)

@@ -70,7 +70,7 @@ def cardan_rate_matrix_inverse(angles: np.ndarray) -> np.ndarray:
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (N, 3) arrays (several times faster than ``np.cross`` for small N)."""
+    """Row-wise cross product of (N, 3) arrays (faster than ``np.cross`` for small N)."""
     out = np.empty_like(a)
     out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
     out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]

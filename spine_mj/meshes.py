@@ -62,8 +62,7 @@ def _body(seg: Segment) -> trimesh.Trimesh:
 
 
 def _elliptic_cylinder(p0: np.ndarray, p1: np.ndarray, depth: float, width: float):
-    """Elliptic cylinder from p0 to p1 with x extent ``depth`` and y extent ``width`` (sagittal
-    axis: the cylinder is tilted about y only)."""
+    """Elliptic cylinder from p0 to p1, x extent ``depth``, y extent ``width``, tilted about y."""
     axis = p1 - p0
     mesh = trimesh.creation.cylinder(radius=0.5, height=1.0, sections=2 * SECTIONS)
     mesh.apply_scale([depth, width, float(np.linalg.norm(axis))])
@@ -98,8 +97,10 @@ def _on_side(point: np.ndarray, side: float) -> np.ndarray:
 
 
 def _atlas(seg: Segment) -> trimesh.Trimesh:
-    """C1 ring: posterior to anterior tubercle, around a 31.7 x 32.2 mm foramen (Barrett 2016,
-    literature.md 4.3), with lateral masses at the articular surfaces and transverse processes.
+    """C1 ring from the posterior to the anterior tubercle, with lateral masses.
+
+    The ring surrounds a 31.7 x 32.2 mm foramen (Barrett 2016, literature.md 4.3); lateral masses
+    join the articular surfaces, and transverse processes stick out from them.
     """
     lm = seg.landmarks
     post, ant = lm["posterior tubercle"], lm["anterior tubercle"]
@@ -123,8 +124,10 @@ def _atlas(seg: Segment) -> trimesh.Trimesh:
 
 
 def _head(seg: Segment) -> trimesh.Trimesh:
-    """Ellipsoidal skull about the head COM: mastoid span 130 mm, glabella-opisthocranion 172 mm,
-    height 133 mm (Barrett 2016 dimension table, literature.md 4.3).
+    """Ellipsoidal skull about the head COM.
+
+    Mastoid span 130 mm, glabella-opisthocranion 172 mm, height 133 mm (Barrett 2016 dimension
+    table, literature.md 4.3).
     """
     sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.5)
     sphere.apply_scale([172.0 * MM, 130.0 * MM, 133.0 * MM])

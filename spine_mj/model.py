@@ -33,8 +33,7 @@ class ForceElement(Protocol):
         """Adds this element's generalised forces to ``data.qfrc_passive`` (never assigns)."""
 
     def observe(self, data: mujoco.MjData) -> dict:
-        """Arrays worth recording at the current state, first axis = items, SI units in the key
-        (``force_N``, ``strain_1``)."""
+        """Arrays worth recording now: first axis = items, unit in the key (``force_N``)."""
 
 
 @dataclasses.dataclass

@@ -1,9 +1,10 @@
 """Cervical anatomy (head, C1..C7, T1) from the Barrett 2016 landmark model and de Jager inertia.
 
-Barrett's vertebra frames have their origin at the posterior-inferior body corner with the inferior
-endplate along the anterior axis; the assembled neutral posture places each frame by that corner and
-the endplate tilt (``cervical_placement.csv``). Landmarks are read in those frames and re-expressed in
-the frames of the paper (origin at the posterior mid-height of the body, z along the posterior wall).
+Barrett's vertebra frames have their origin at the posterior-inferior body corner with the
+inferior endplate along the anterior axis; the assembled neutral posture places each frame by that
+corner and the endplate tilt (``cervical_placement.csv``). Landmarks are read in those frames and
+re-expressed in the frames of the paper (origin at the posterior mid-height of the body, z along
+the posterior wall).
 """
 
 from __future__ import annotations

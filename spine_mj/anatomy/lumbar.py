@@ -106,8 +106,9 @@ def _body_height(row: dict) -> float:
 
 
 def _corners(name: str, plates: dict) -> dict[str, np.ndarray]:
-    """The four sagittal body corners (world) from the endplate edges; S1 is a block below its
-    superior endplate, one L5 body height deep.
+    """The four sagittal body corners (world) from the endplate edges.
+
+    S1 is a block below its superior endplate, one L5 body height deep.
     """
     out = {}
     for side, word in (("sup", "superior"), ("inf", "inferior")):
@@ -205,7 +206,7 @@ def slice_semi_axes(mass: float, ixx: float, iyy: float, izz: float) -> tuple[fl
 
 
 def _slice_heights(plates: dict, discs: tuple[DiscSpace, ...]) -> dict[str, float]:
-    """Height Lz of every slice [m]: from the mid-height of the disc above to that of the disc below.
+    """Height Lz of every slice [m]: mid-height of the disc above to that of the disc below.
 
     L1 has no disc above in the model: its slice ends half an L1-L2 disc height above its superior
     endplate. S1 (fixed) gets the L5 value.

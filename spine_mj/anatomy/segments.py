@@ -1,7 +1,8 @@
 """The anatomy of a spine region as plain data: segment frames, inertia and disc spaces.
 
-Everything here is in SI units and in world coordinates of the neutral posture (x posterior->anterior,
-y right->left, z inferior->superior). The MJCF builder turns an :class:`Anatomy` into bodies and sites.
+Everything here is in SI units and in world coordinates of the neutral posture (x
+posterior->anterior, y right->left, z inferior->superior). The MJCF builder turns an
+:class:`Anatomy` into bodies and sites.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Reading literature tables (CSV with a unit in every column name and a source column).
 
-Every loader in spine_mj goes through :func:`read_table`, which checks the columns once and names the
-file, row and field of anything malformed.
+Every loader in spine_mj goes through :func:`read_table`, which checks the columns once and names
+the file, row and field of anything malformed.
 """
 
 from __future__ import annotations

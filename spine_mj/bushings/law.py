@@ -3,8 +3,8 @@
 The bushing acts between a reference site on the inferior body and one on the superior body. Its
 generalised coordinates are the relative translation (in the inferior site's frame) and the Bryant
 (Cardan x-y-z) angles of the relative rotation, both measured from the neutral configuration. The
-generalised force f = -K q - C q_dot is mapped to a physical moment with the inverse transpose of the
-angular-velocity map E (omega = E q_dot), which makes the elastic part exactly conservative with
+generalised force f = -K q - C q_dot is mapped to a physical moment with the inverse transpose of
+the angular-velocity map E (omega = E q_dot), which makes the elastic part exactly conservative with
 potential q^T K q / 2 and the damping part strictly dissipative for a positive semi-definite C.
 """
 

@@ -1,3 +1,5 @@
-"""Everything that touches MuJoCo's passive-force pipeline: the single mjcb_passive dispatcher,
-gathering site kinematics, scattering wrenches, and (later) gluing FE discs into the run.
+"""Everything that touches MuJoCo's passive-force pipeline.
+
+The single mjcb_passive dispatcher, site kinematics, wrench scattering, and (later) the gluing of
+FE discs into the run.
 """

@@ -54,8 +54,9 @@ def passive_forces(model: mujoco.MjModel, forces: PassiveForces) -> Iterator[Non
 
 
 def compile_spec(spec: mujoco.MjSpec) -> mujoco.MjModel:
-    """Compiles ``spec`` with the dispatcher removed for the duration (MuJoCo cannot compile while
-    a Python passive callback is installed), then restores it.
+    """Compiles ``spec`` with the dispatcher removed for the duration, then restores it.
+
+    MuJoCo cannot compile while a Python passive callback is installed.
     """
     with _lock:
         installed = mujoco.get_mjcb_passive()

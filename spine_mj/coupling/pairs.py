@@ -54,9 +54,7 @@ class SitePairs:
 
     @classmethod
     def bind(cls, model: mujoco.MjModel, names: tuple[str, ...] | list[str]) -> SitePairs:
-        """Resolves ``<stem>_sup`` / ``<stem>_inf`` sites of each level name and measures the
-        neutral pose at ``qpos0``.
-        """
+        """Resolves the ``<stem>_sup`` / ``<stem>_inf`` sites; measures the neutral pose."""
         stems = [n.replace("-", "_") for n in names]
         sites = SiteSet.bind(model, [f"{s}_sup" for s in stems] + [f"{s}_inf" for s in stems])
         data = mujoco.MjData(model)

@@ -43,9 +43,10 @@ class SiteSet:
         return data.site_xpos[self.site], data.site_xmat[self.site].reshape(-1, 3, 3)
 
     def velocities(self, data: mujoco.MjData, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Angular (N, 3) [rad/s] and linear (N, 3) [m/s] world velocities of the site bodies, the
-        linear one at ``points`` (N, 3), from ``data.cvel`` (valid once velocities are computed,
-        e.g. inside the passive callback).
+        """Angular (N, 3) [rad/s] and linear (N, 3) [m/s] world velocities of the site bodies.
+
+        The linear velocity is that of the body's material point at ``points`` (N, 3). Computed
+        from ``data.cvel``: valid once velocities are computed, e.g. inside the passive callback.
         """
         cvel = data.cvel[self.body]
         omega, v_root = cvel[:, :3], cvel[:, 3:]

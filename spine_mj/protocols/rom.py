@@ -18,7 +18,6 @@ from spine_mj.model import SpineModel
 from spine_mj.protocols.loads import PureMoment, mode_axis
 from spine_mj.protocols.simulate import Recorder, Run, simulate
 
-
 RECORD_S = 5e-3
 """Record interval of ROM runs [s]."""
 SETTLE_WINDOW_S = 0.05
@@ -92,14 +91,16 @@ def range_of_motion(
     moment_Nm: float,
     *,
     ramp_s: float = 0.2,
-    rate_tol_deg_s: float = 0.2,
+    rate_tol_deg_s: float = 0.05,
     max_time_s: float = 3.0,
     gravity: bool = False,
     compression_N: float = 0.0,
     progress: bool = False,
 ) -> RangeOfMotion:
-    """Quasi-static ROM: ramp the moment over ``ramp_s``, hold until every level turns slower than
-    ``rate_tol_deg_s`` about the mode axis (or ``max_time_s`` is reached).
+    """Quasi-static ROM: ramp the moment, then hold it until the spine stops moving.
+
+    The hold ends when every level turns slower than ``rate_tol_deg_s`` about the mode axis, on
+    average over the last 50 ms (or at ``max_time_s``).
 
     Args:
         spine: the model.

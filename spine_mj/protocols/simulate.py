@@ -143,17 +143,25 @@ def sync(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     mujoco.mj_comVel(model, data)
 
 
+BAD_STATE = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+)
+
+
 def _check(model: mujoco.MjModel, data: mujoco.MjData, t_before: float) -> None:
-    """Raises NumericalError naming the body and time of a MuJoCo instability or NaN."""
-    warn = data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
-    if warn.number > 0 or not np.all(np.isfinite(data.qpos)):
-        dof = warn.lastinfo if warn.number > 0 else int(np.argmax(~np.isfinite(data.qvel)))
-        body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.dof_bodyid[dof]))
-        raise NumericalError(
-            f"simulation unstable in the step from t = {t_before:.6f} s: non-finite acceleration "
-            f"at dof {dof} "
-            f"(body {body})"
-        )
+    """Raises NumericalError naming the dof, body and time of a MuJoCo instability or NaN."""
+    bad = [w for w in BAD_STATE if data.warning[w].number > 0]
+    if not bad and np.all(np.isfinite(data.qpos)):
+        return
+    dof = data.warning[bad[0]].lastinfo if bad else int(np.argmax(~np.isfinite(data.qvel)))
+    dof = min(max(int(dof), 0), model.nv - 1)
+    body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(model.dof_bodyid[dof]))
+    raise NumericalError(
+        f"simulation unstable in the step from t = {t_before:.6f} s: non-finite state at dof "
+        f"{dof} (body {body})"
+    )
 
 
 def simulate(

@@ -1,1 +1,1 @@
-"""Visualisation from recorded arrays (rerun). Imported only where used; the core never imports it."""
+"""Visualisation from recorded arrays (rerun); imported only where used, never by the core."""

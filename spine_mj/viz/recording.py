@@ -1,5 +1,6 @@
-"""A rerun recording of a run: vertebra meshes posed over ``sim_time``, per-level rotations and the
-force elements' series, all written from the arrays of a :class:`~spine_mj.protocols.simulate.Run`.
+"""A rerun recording of a run, written from the arrays of a ``Run``.
+
+Vertebra meshes posed over ``sim_time``, per-level rotations and the force elements' series.
 """
 
 from __future__ import annotations
@@ -18,16 +19,24 @@ BONE = (227, 217, 201)
 
 
 def write_recording(run: Run, path: Path, *, mesh_dir: Path = MESH_DIR) -> Path:
-    """Writes ``run`` as a rerun ``.rrd`` file and returns its path.
+    """Writes ``run`` as a rerun ``.rrd`` file (see :func:`log_run`) and returns its path."""
+    path = Path(path)
+    rec = rr.RecordingStream("spine_mj", recording_id=f"{run.region}-{run.load.mode}")
+    rec.save(path)
+    log_run(rec, run, mesh_dir=mesh_dir)
+    rec.flush()
+    rec.disconnect()
+    return path
+
+
+def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> None:
+    """Logs ``run`` to a recording stream (a file sink, a viewer, or a notebook).
 
     Entities: ``world/<body>`` (transform over ``sim_time``) with a static ``bone`` mesh,
     ``rotation/<level>`` (rotation about the mode's axis, deg), and ``<element>/<quantity>/<item>``
     for every scalar or vector observation of the force elements (vectors as their component on
     the mode's axis for moments, as magnitudes otherwise).
     """
-    path = Path(path)
-    rec = rr.RecordingStream("spine_mj", recording_id=f"{run.region}-{run.load.mode}")
-    rec.save(path)
     rec.set_log_time_enabled(False)
     rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     times = rr.TimeColumn("sim_time", duration=run.time_s)
@@ -57,9 +66,6 @@ def write_recording(run: Run, path: Path, *, mesh_dir: Path = MESH_DIR) -> Path:
             values = _scalar(quantity, series, axis)
             for i, item in enumerate(run.element_names[element]):
                 _series(rec, f"{element}/{quantity}/{item}", times, values[:, i], item)
-    rec.flush()
-    rec.disconnect()
-    return path
 
 
 def _scalar(quantity: str, series: np.ndarray, axis: int) -> np.ndarray:

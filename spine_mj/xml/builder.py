@@ -4,10 +4,10 @@ Run ``python -m spine_mj.xml.builder`` to regenerate ``spine_mj/xml/*.xml`` and 
 a test checks that the committed files equal this output.
 
 Joints: every vertebra moves relative to its inferior neighbour with 3 slide joints (along its own
-x, y, z) followed by a ball joint, all at its frame origin. MuJoCo refuses nested free joints, and a
-nested chain keeps the relative (anatomical) coordinates in ``qpos`` and the MJCF readable (each body
-is placed in its inferior neighbour's frame); the base (T1 or S1) is welded to the world. Vertebrae
-are held together only by force elements applied through the passive callback.
+x, y, z) followed by a ball joint, all at its frame origin. MuJoCo refuses nested free joints,
+and a nested chain keeps the relative (anatomical) coordinates in ``qpos`` and the MJCF readable
+(each body is placed in its inferior neighbour's frame); the base (T1 or S1) is welded to the
+world. Vertebrae are held together only by force elements applied through the passive callback.
 """
 
 from __future__ import annotations

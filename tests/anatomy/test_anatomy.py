@@ -98,7 +98,7 @@ def test_inertia_eq_1_to_3_against_hand_values():
 def test_lumbar_inertia_is_eq_1_to_3_with_christophy_slices():
     a = load_anatomy("lumbar")
     l5 = a.segment("L5")
-    # Christophy L5: Ixx 0.01219 (AP axis), Iyy 0.01765 (vertical), Izz 0.00546 (lateral), OpenSim axes
+    # Christophy L5 (OpenSim axes): Ixx 0.01219 (AP), Iyy 0.01765 (vertical), Izz 0.00546 (lateral)
     assert l5.mass == pytest.approx(1.824)
     assert l5.inertia[2] == pytest.approx(0.01765)  # vertical: reproduced exactly
     assert l5.inertia[0] - l5.inertia[1] == pytest.approx(0.01219 - 0.00546)

@@ -8,7 +8,9 @@ K = np.diag([1e5, 2e5, 3e5, 10.0, 20.0, 5.0])
 C = np.diag([10.0, 20.0, 30.0, 1.0, 2.0, 0.5])
 
 
-def wrench(t, a, td=np.zeros(3), w=np.zeros(3), k=K, c=C):
+def wrench(t, a, td=None, w=None, k=K, c=C):
+    td = np.zeros(3) if td is None else td
+    w = np.zeros(3) if w is None else w
     f, m = bushing_wrench(t[None], a[None], td[None], w[None], stiffness=k[None], damping=c[None])
     return f[0], m[0]
 

@@ -6,7 +6,6 @@ import pytest
 
 from spine_mj.bushings.law import bushing_energy, bushing_wrench
 from spine_mj.bushings.params import load_bushings, preload_factor
-from spine_mj.bushings.passive import Bushings
 from spine_mj.coupling.callback import passive_forces
 from spine_mj.errors import InputError
 from spine_mj.kinematics import cardan_xyz

@@ -15,7 +15,7 @@ SIGN = {"flexion": 1, "extension": -1, "lateral-bending": 1, "axial-rotation": 1
 @pytest.mark.parametrize(("region", "moment"), [("cervical", 1.0), ("lumbar", 4.0)])
 def test_rom_is_finite_and_correctly_signed(region, moment, mode, request):
     spine = request.getfixturevalue(region)
-    rom = range_of_motion(spine, mode, moment)
+    rom = range_of_motion(spine, mode, moment, rate_tol_deg_s=0.5)  # signs need no precision
     assert rom.settled
     assert list(rom.levels_deg) == list(spine.levels)
     values = np.array(list(rom.levels_deg.values()))
@@ -32,7 +32,8 @@ def test_rom_is_finite_and_correctly_signed(region, moment, mode, request):
 def test_rotation_grows_monotonically_with_the_moment(region, moments, request):
     spine = request.getfixturevalue(region)
     roms = [
-        np.array(list(range_of_motion(spine, "flexion", m).levels_deg.values())) for m in moments
+        np.array(list(range_of_motion(spine, "flexion", m, rate_tol_deg_s=0.5).levels_deg.values()))
+        for m in moments
     ]
     for smaller, larger in zip(roms, roms[1:]):
         assert np.all(larger > smaller)
@@ -40,11 +41,11 @@ def test_rotation_grows_monotonically_with_the_moment(region, moments, request):
 
 def test_bushing_only_rom_matches_the_bushing_stiffness(lumbar):
     # L1 is loaded by a pure moment; each level then carries it: rotation ~ M / k_ry.
-    rom = range_of_motion(lumbar, "flexion", 4.0, rate_tol_deg_s=0.05)
+    rom = range_of_motion(lumbar, "flexion", 4.0)
     k = lumbar.elements["bushings"].stiffness[0, 4, 4]
     expected = math.degrees(4.0 / k)
     for value in rom.levels_deg.values():
-        assert value == pytest.approx(expected, rel=0.03)
+        assert value == pytest.approx(expected, rel=0.01)
 
 
 def test_halving_the_step_changes_the_rom_by_less_than_one_percent():

@@ -1,0 +1,77 @@
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.model import load
+from spine_mj.protocols.loads import PureMoment
+from spine_mj.protocols.simulate import SimulationError, simulate
+from spine_mj.results import summary, write_summary, write_timeseries
+
+
+def test_run_records_shapes_and_the_load(lumbar):
+    run = simulate(lumbar, PureMoment("flexion", 4.0, ramp_s=0.05), 0.1, record_every_s=0.01)
+    assert run.time_s.shape == (11,)
+    assert run.rotation_rad.shape == (11, 5, 3)
+    assert run.body_pos_m.shape == (11, 6, 3) and run.body_quat.shape == (11, 6, 4)
+    assert run.elements["bushings"]["moment_Nm"].shape == (11, 5, 3)
+    assert run.steps == 1000
+    np.testing.assert_allclose(run.rotation_rad[0], 0.0, atol=1e-12)
+    assert np.all(run.rotation_deg(1)[-1] > 0.5)
+    # each bushing carries (almost) the whole applied flexion moment once quasi-static
+    np.testing.assert_allclose(run.elements["bushings"]["moment_Nm"][-1, :, 1], -4.0, rtol=0.3)
+
+
+def test_runs_are_reproducible_bit_for_bit(lumbar):
+    a = simulate(lumbar, PureMoment("axial-rotation", 3.0), 0.05)
+    b = simulate(lumbar, PureMoment("axial-rotation", 3.0), 0.05)
+    np.testing.assert_array_equal(a.rotation_rad, b.rotation_rad)
+    np.testing.assert_array_equal(a.body_quat, b.body_quat)
+
+
+def test_gravity_flag_and_compression(lumbar):
+    free = simulate(lumbar, PureMoment("flexion", 0.0), 0.05)
+    heavy = simulate(lumbar, PureMoment("flexion", 0.0), 0.05, gravity=True)
+    squeezed = simulate(lumbar, PureMoment("flexion", 0.0, compression_N=500.0), 0.05)
+    np.testing.assert_allclose(free.translation_m, 0.0, atol=1e-15)
+    assert np.abs(heavy.translation_m[-1]).max() > 1e-6
+    assert np.all(squeezed.translation_m[-1, :, 2] < -1e-4)  # discs shorten under compression
+    assert np.all(lumbar.model.opt.gravity == np.array([0.0, 0.0, -9.81]))  # restored
+
+
+def test_numerical_failure_is_typed_and_keeps_the_partial_run():
+    spine = load("cervical")
+    spine.model.opt.timestep = 2e-3  # far beyond RK4's stability limit for these bushings
+    with pytest.raises(SimulationError, match=r"unstable in the step from t = .* \(body ") as err:
+        simulate(spine, PureMoment("flexion", 1.0), 0.5, record_every_s=2e-3)
+    assert mujoco.get_mjcb_passive() is None
+    partial = err.value.partial
+    assert partial is not None and 1 <= len(partial.time_s) < 250
+
+
+@pytest.mark.parametrize("duration", [0.0, -1.0, float("nan"), float("inf")])
+def test_bad_durations(lumbar, duration):
+    with pytest.raises(InputError, match="duration_s"):
+        simulate(lumbar, PureMoment("flexion", 1.0), duration)
+
+
+def test_summary_and_timeseries(lumbar, tmp_path):
+    run = simulate(lumbar, PureMoment("extension", 4.0), 0.05, record_every_s=0.01)
+    s = summary(run)
+    assert s["rotation_axis"] == "y" and set(s["levels"]) == set(lumbar.levels)
+    lv = s["levels"]["L4-L5"]
+    assert lv["peak_rotation_deg"] < 0 and lv["final_rotation_deg"] == pytest.approx(
+        run.rotation_deg(1)[-1, 3]
+    )
+    peaks = s["elements"]["bushings"]["L4-L5"]
+    assert peaks["peak_moment_Nm"] == pytest.approx(
+        np.linalg.norm(run.elements["bushings"]["moment_Nm"][:, 3], axis=1).max()
+    )
+    write_summary(run, tmp_path / "summary.json")
+    write_timeseries(run, tmp_path / "timeseries.csv")
+    assert json.loads((tmp_path / "summary.json").read_text()) == json.loads(json.dumps(s))
+    rows = np.loadtxt(tmp_path / "timeseries.csv", delimiter=",", skiprows=1)
+    assert rows.shape == (6, 1 + 5 * 3)
+    np.testing.assert_allclose(rows[:, 1 + 3 * 3 + 1], run.rotation_deg(1)[:, 3], rtol=1e-5)
