@@ -1,5 +1,4 @@
-"""Ligaments: the seed paper's nonlinear viscoelastic law (eq 10-19), the material tables, the
-viapoint paths as MuJoCo spatial tendons and the bound passive-force element."""
+"""Ligaments: law (eq 10-19), material tables, viapoint paths as tendons, the bound element."""
 
 from spine_mj.ligaments.law import (
     PRETENSION_N,
