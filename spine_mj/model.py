@@ -14,6 +14,7 @@ from spine_mj.bushings.params import load_bushings, preload_factor
 from spine_mj.bushings.passive import Bushings
 from spine_mj.coupling.callback import compile_spec, passive_forces
 from spine_mj.errors import InputError
+from spine_mj.ligaments.passive import bind_ligaments
 from spine_mj.xml import model_path
 
 
@@ -76,13 +77,15 @@ class SpineModel:
             yield
 
 
-def load(region: str, *, preload_N: float = 0.0) -> SpineModel:
-    """Loads a spine region from the committed MJCF and binds its bushing discs.
+def load(region: str, *, preload_N: float = 0.0, ligaments: bool = True) -> SpineModel:
+    """Loads a spine region from the committed MJCF and binds its force elements.
 
     Args:
         region: ``"cervical"`` or ``"lumbar"``.
         preload_N: axial compressive preload the lumbar bushings are stiffened for
             (Gardner-Morse & Stokes 2004 factors); ignored for the cervical spine.
+        ligaments: bind the ligaments (49 cervical, 35 lumbar); without them the tendons of the
+            MJCF carry no force.
 
     Returns:
         The :class:`SpineModel`.
@@ -95,4 +98,7 @@ def load(region: str, *, preload_N: float = 0.0) -> SpineModel:
     table = load_bushings(region).select([d.name for d in anatomy.discs])
     if region == "lumbar":
         table = table.scaled(preload_factor(preload_N))
-    return SpineModel(region, anatomy, spec, model, {"bushings": Bushings.bind(model, table)})
+    elements: dict[str, ForceElement] = {"bushings": Bushings.bind(model, table)}
+    if ligaments:
+        elements["ligaments"] = bind_ligaments(model, region)
+    return SpineModel(region, anatomy, spec, model, elements)

@@ -27,3 +27,10 @@ def lumbar():
     from spine_mj.model import load
 
     return load("lumbar")
+
+
+@pytest.fixture(scope="session")
+def lumbar_bushings():
+    from spine_mj.model import load
+
+    return load("lumbar", ligaments=False)

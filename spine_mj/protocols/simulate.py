@@ -38,6 +38,8 @@ class Run:
         elements: per force element, per observed quantity, (T, ...) arrays (e.g.
             ``elements["bushings"]["moment_Nm"]`` of shape (T, L, 3)).
         element_names: per force element, the item names of its rows.
+        element_paths: per force element with geometry to draw (ligaments): (points (T, P, 3)
+            world [m], sizes: number of points of each item's polyline).
         timestep_s: integrator step [s].
         steps: integrator steps taken.
         wall_s: wall-clock time of the run [s].
@@ -55,6 +57,7 @@ class Run:
     body_quat: np.ndarray
     elements: dict[str, dict[str, np.ndarray]]
     element_names: dict[str, tuple[str, ...]]
+    element_paths: dict[str, tuple[np.ndarray, tuple[int, ...]]]
     timestep_s: float
     steps: int
     wall_s: float
@@ -79,6 +82,7 @@ class Recorder:
     def __init__(self, spine: SpineModel, pairs: SitePairs):
         self.spine, self.pairs = spine, pairs
         self.body_ids = [spine.model.body(s.name).id for s in spine.anatomy.segments]
+        self.drawn = {k: e for k, e in spine.elements.items() if hasattr(e, "points")}
         self.rows: list[dict] = []
 
     def record(self, data: mujoco.MjData) -> None:
@@ -92,6 +96,7 @@ class Recorder:
                 "pos": data.xpos[self.body_ids].copy(),
                 "quat": data.xquat[self.body_ids].copy(),
                 "el": {k: e.observe(data) for k, e in self.spine.elements.items()},
+                "paths": {k: e.points(data) for k, e in self.drawn.items()},
             }
         )
 
@@ -115,6 +120,15 @@ class Recorder:
             if self.rows
             else {},
             element_names={k: tuple(e.names) for k, e in els.items()},
+            element_paths={
+                k: (
+                    np.array([np.concatenate(r["paths"][k]) for r in self.rows]),
+                    tuple(len(p) for p in self.rows[0]["paths"][k]),
+                )
+                for k in self.drawn
+            }
+            if self.rows
+            else {},
             timestep_s=self.spine.model.opt.timestep,
             steps=steps,
             wall_s=wall,

@@ -33,6 +33,7 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
     """Logs ``run`` to a recording stream (a file sink, a viewer, or a notebook).
 
     Entities: ``world/<body>`` (transform over ``sim_time``) with a static ``bone`` mesh,
+    ``world/ligaments`` (line strips through the viapoints, coloured by tension),
     ``rotation/<level>`` (rotation about the mode's axis, deg), and ``<element>/<quantity>/<item>``
     for every scalar or vector observation of the force elements (vectors as their component on
     the mode's axis for moments, as magnitudes otherwise).
@@ -61,11 +62,28 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
     axis, _ = mode_axis(run.load.mode)
     for i, level in enumerate(run.levels):
         _series(rec, f"rotation/{level}", times, run.rotation_deg(axis)[:, i], f"{level} deg")
+    for element, (points, sizes) in run.element_paths.items():
+        tension = run.elements[element].get("tension_N")
+        _paths(rec, f"world/{element}", run.time_s, points, sizes, tension)
     for element, quantities in run.elements.items():
         for quantity, series in quantities.items():
             values = _scalar(quantity, series, axis)
             for i, item in enumerate(run.element_names[element]):
                 _series(rec, f"{element}/{quantity}/{item}", times, values[:, i], item)
+
+
+def _paths(rec, entity: str, time_s, points, sizes, tension) -> None:
+    """Line strips through the viapoints, coloured from blue (slack) to red (peak tension)."""
+    cuts = np.cumsum(sizes)[:-1]
+    peak = float(tension.max()) if tension is not None and tension.max() > 0 else 1.0
+    for i, t in enumerate(time_s):
+        strips = np.split(points[i], cuts)
+        level = np.zeros(len(sizes)) if tension is None else np.clip(tension[i] / peak, 0, 1)
+        colors = (np.stack([level, 0.2 * np.ones_like(level), 1 - level], axis=1) * 255).astype(
+            np.uint8
+        )
+        rec.set_time("sim_time", duration=float(t))
+        rec.log(entity, rr.LineStrips3D(strips, radii=0.0005, colors=colors))
 
 
 def _scalar(quantity: str, series: np.ndarray, axis: int) -> np.ndarray:

@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from spine_mj.anatomy import REGIONS, Anatomy, Segment, load_anatomy
+from spine_mj.ligaments.paths import add_ligaments
 from spine_mj.meshes import mesh_file, write_meshes
 from spine_mj.xml import XML_DIR, model_path
 
@@ -31,8 +32,12 @@ MESH_DIR_FROM_XML = "../../assets/meshes"
 """``assets/meshes`` seen from ``spine_mj/xml`` (MuJoCo resolves meshdir from the model file)."""
 
 
-def build_spec(anatomy: Anatomy) -> mujoco.MjSpec:
-    """The MjSpec of a region: bodies, joints, inertia, visual meshes and disc reference sites."""
+def build_spec(anatomy: Anatomy, *, ligaments: bool = True) -> mujoco.MjSpec:
+    """The MjSpec of a region.
+
+    Bodies, joints, inertia, visual meshes, disc reference sites and, unless ``ligaments`` is
+    False, the ligament paths (viapoint sites and spatial tendons, named like ``ALL_C5_C6``).
+    """
     spec = mujoco.MjSpec()
     spec.modelname = f"spine_mj_{anatomy.region}"
     spec.compiler.degree = False
@@ -47,6 +52,8 @@ def build_spec(anatomy: Anatomy) -> mujoco.MjSpec:
         body = _add_body(parent, parent_seg, seg)
         _add_sites(body, seg, anatomy)
         parent, parent_seg = body, seg
+    if ligaments:
+        add_ligaments(spec, anatomy)
     return spec
 
 

@@ -25,7 +25,7 @@ def test_generalised_force_equals_point_wrenches_applied_independently(region, r
     spine = request.getfixturevalue(region)
     m, bushings = spine.model, spine.elements["bushings"]
     d = perturbed(m)
-    with spine.active():
+    with passive_forces(m, bushings.apply):
         mujoco.mj_forward(m, d)
     expected = np.zeros(m.nv)
     res = np.zeros(6)

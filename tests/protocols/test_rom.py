@@ -39,10 +39,10 @@ def test_rotation_grows_monotonically_with_the_moment(region, moments, request):
         assert np.all(larger > smaller)
 
 
-def test_bushing_only_rom_matches_the_bushing_stiffness(lumbar):
+def test_bushing_only_rom_matches_the_bushing_stiffness(lumbar_bushings):
     # L1 is loaded by a pure moment; each level then carries it: rotation ~ M / k_ry.
-    rom = range_of_motion(lumbar, "flexion", 4.0)
-    k = lumbar.elements["bushings"].stiffness[0, 4, 4]
+    rom = range_of_motion(lumbar_bushings, "flexion", 4.0)
+    k = lumbar_bushings.elements["bushings"].stiffness[0, 4, 4]
     expected = math.degrees(4.0 / k)
     for value in rom.levels_deg.values():
         assert value == pytest.approx(expected, rel=0.01)
@@ -71,3 +71,11 @@ def test_bad_rom_input(lumbar, kwargs, match):
     args = {"mode": "flexion", "moment_Nm": 1.0} | kwargs
     with pytest.raises(InputError, match=match):
         range_of_motion(lumbar, args.pop("mode"), args.pop("moment_Nm"), **args)
+
+
+@pytest.mark.parametrize(("region", "moment"), [("cervical", 1.0), ("lumbar", 4.0)])
+def test_ligaments_resist_flexion(region, moment, request):
+    with_ligaments = range_of_motion(request.getfixturevalue(region), "flexion", moment)
+    bushings_only = range_of_motion(load(region, ligaments=False), "flexion", moment)
+    for level in with_ligaments.levels_deg:
+        assert with_ligaments.levels_deg[level] < bushings_only.levels_deg[level], level

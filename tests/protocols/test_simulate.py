@@ -11,12 +11,15 @@ from spine_mj.protocols.simulate import SimulationError, simulate
 from spine_mj.results import summary, write_summary, write_timeseries
 
 
-def test_run_records_shapes_and_the_load(lumbar):
-    run = simulate(lumbar, PureMoment("flexion", 4.0, ramp_s=0.05), 0.1, record_every_s=0.01)
+def test_run_records_shapes_and_the_load(lumbar_bushings):
+    run = simulate(
+        lumbar_bushings, PureMoment("flexion", 4.0, ramp_s=0.05), 0.1, record_every_s=0.01
+    )
     assert run.time_s.shape == (11,)
     assert run.rotation_rad.shape == (11, 5, 3)
     assert run.body_pos_m.shape == (11, 6, 3) and run.body_quat.shape == (11, 6, 4)
     assert run.elements["bushings"]["moment_Nm"].shape == (11, 5, 3)
+    assert "ligaments" not in run.elements
     assert run.steps == 1000
     np.testing.assert_allclose(run.rotation_rad[0], 0.0, atol=1e-12)
     assert np.all(run.rotation_deg(1)[-1] > 0.5)
@@ -31,7 +34,8 @@ def test_runs_are_reproducible_bit_for_bit(lumbar):
     np.testing.assert_array_equal(a.body_quat, b.body_quat)
 
 
-def test_gravity_flag_and_compression(lumbar):
+def test_gravity_flag_and_compression(lumbar_bushings):
+    lumbar = lumbar_bushings
     free = simulate(lumbar, PureMoment("flexion", 0.0), 0.05)
     heavy = simulate(lumbar, PureMoment("flexion", 0.0), 0.05, gravity=True)
     squeezed = simulate(lumbar, PureMoment("flexion", 0.0, compression_N=500.0), 0.05)
@@ -75,3 +79,18 @@ def test_summary_and_timeseries(lumbar, tmp_path):
     rows = np.loadtxt(tmp_path / "timeseries.csv", delimiter=",", skiprows=1)
     assert rows.shape == (6, 1 + 5 * 3)
     np.testing.assert_allclose(rows[:, 1 + 3 * 3 + 1], run.rotation_deg(1)[:, 3], rtol=1e-5)
+
+
+def test_summary_has_peak_tension_and_strain_of_every_ligament(lumbar):
+    run = simulate(lumbar, PureMoment("flexion", 6.0), 0.05, record_every_s=0.01)
+    ligaments = summary(run)["elements"]["ligaments"]
+    assert len(ligaments) == 35
+    isl = ligaments["ISL_L4_L5"]
+    assert isl["peak_tension_N"] == pytest.approx(
+        run.elements["ligaments"]["tension_N"][
+            :, run.element_names["ligaments"].index("ISL_L4_L5")
+        ].max()
+    )
+    assert isl["peak_strain_1"] > 0
+    points, sizes = run.element_paths["ligaments"]
+    assert points.shape == (6, sum(sizes), 3) and len(sizes) == 35

@@ -17,6 +17,7 @@ def test_recording_holds_poses_meshes_and_rotations(lumbar, tmp_path):
         assert f"/world/{body}" in entities and f"/world/{body}/bone" in entities
     for level in run.levels:
         assert f"/rotation/{level}" in entities
+    assert "/world/ligaments" in entities and "/ligaments/tension_N/ALL_L4_L5" in entities
     rot = [c for c in chunks if c.entity_path == "/rotation/L4-L5" and not c.is_static]
     batch = pa.concat_tables([pa.Table.from_batches([c.to_record_batch()]) for c in rot])
     values = np.concatenate(batch.column("Scalars:scalars").to_pylist())
