@@ -24,7 +24,9 @@ class ForceElement(Protocol):
     ``apply`` may run several times per step (RK4 stages) and must not change any state. Elements
     with evolving state (contact impact velocity, FE history) also define
     ``commit(model, data) -> None``, which the stepping loop calls once after every accepted step,
-    with positions, ``subtree_com`` and ``cvel`` recomputed at the accepted state.
+    with positions, ``subtree_com`` and ``cvel`` recomputed at the accepted state. Elements that
+    write ``xfrc_applied`` (FE discs) define ``begin_step(data)`` / ``end_step(data)``, called
+    around every ``mj_step`` and ``mj_forward`` to keep the user's own loads.
     """
 
     names: tuple[str, ...]

@@ -146,6 +146,17 @@ def _gravity(model: mujoco.MjModel, on: bool) -> Iterator[None]:
         model.opt.gravity[:] = saved
 
 
+def _bracketed(elements: list, data: mujoco.MjData, call: Callable[[], None]) -> None:
+    """Runs ``call`` between the elements' ``begin_step`` and ``end_step`` (user loads kept)."""
+    for e in elements:
+        e.begin_step(data)
+    try:
+        call()
+    finally:
+        for e in elements:
+            e.end_step(data)
+
+
 def sync(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     """Recomputes positions, ``subtree_com`` and ``cvel`` at the current (accepted) state.
 
@@ -219,6 +230,7 @@ def simulate(
     n_steps = int(round(duration_s / model.opt.timestep))
     every = max(1, int(round(record_every_s / model.opt.timestep)))
     committers = [e for e in spine.elements.values() if hasattr(e, "commit")]
+    bracket = [e for e in spine.elements.values() if hasattr(e, "begin_step")]
     show = progress and sys.stderr.isatty()
     start = time.perf_counter()
     step = 0
@@ -229,13 +241,13 @@ def simulate(
             total=n_steps, disable=not show, unit="step", desc=f"{spine.region} {load.mode}"
         ) as bar,
     ):
-        mujoco.mj_forward(model, data)
+        _bracketed(bracket, data, lambda: mujoco.mj_forward(model, data))
         recorder.record(data)
         try:
             for step in range(1, n_steps + 1):
                 bound.apply(data)
                 t_before = data.time
-                mujoco.mj_step(model, data)
+                _bracketed(bracket, data, lambda: mujoco.mj_step(model, data))
                 _check(model, data, t_before)
                 recording = step % every == 0 or step == n_steps
                 if committers or recording:

@@ -1,0 +1,101 @@
+"""FE discs glued into a MuJoCo run as a force element (X-X gluing, paper section 2.2).
+
+At every force evaluation (all RK4 stages) the relative motion of each disc's site pair is read,
+the disc's scheme gives the FE wrench, and the wrench is written through ``xfrc_applied`` on the
+slave and master bodies (moved to their centres of mass) on top of the user's own applied loads.
+The stepping loop brackets every ``mj_step`` / ``mj_forward`` with ``begin_step`` (which takes
+the user's loads as they are) and ``end_step`` (which puts them back). FE history is committed
+only in ``commit``, after an accepted step, so RK4 stages and rejected or repeated evaluations
+never advance it.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from spine_mj.coupling.gluing import at_com, relative_motion, slave_wrench_world
+from spine_mj.coupling.pairs import SitePairs
+from spine_mj.coupling.schemes import Scheme
+
+
+class FeDiscs:
+    """N co-simulated discs between ``<level>_sup`` (slave) and ``<level>_inf`` (master) sites.
+
+    Attributes:
+        names: level names.
+        pairs: the bound site pairs.
+        schemes: one FE scheme per disc (each holds its FE disc and counters).
+        stress: optional callable ``(scheme) -> dict`` of stress outputs of the last solve.
+    """
+
+    def __init__(self, model: mujoco.MjModel, levels, schemes: list[Scheme], stress=None):
+        self.names = tuple(levels)
+        self.pairs = SitePairs.bind(model, self.names)
+        self.schemes = list(schemes)
+        self.stress = stress
+        n = len(self.names)
+        self.slave = self.pairs.sites.body[:n].copy()
+        self.master = self.pairs.sites.body[n:].copy()
+        self._bodies = np.concatenate([self.slave, self.master])
+        self._user: np.ndarray | None = None
+
+    def motion(self, data: mujoco.MjData) -> np.ndarray:
+        """Prescribed motion q (N, 6) of every disc at the current positions."""
+        return relative_motion(self.pairs.pose(data, velocities=False))
+
+    def wrenches(self, data: mujoco.MjData) -> tuple[np.ndarray, object]:
+        """FE wrenches (N, 6) on the slaves (master frames) at the current state, and the pose."""
+        pose = self.pairs.pose(data, velocities=False)
+        q = relative_motion(pose)
+        w = np.array([s.predict(qi, data.time) for s, qi in zip(self.schemes, q)])
+        return w, pose
+
+    def begin_step(self, data: mujoco.MjData) -> None:
+        """Takes the user's applied loads before a step (or a forward evaluation)."""
+        self._user = data.xfrc_applied.copy()
+
+    def end_step(self, data: mujoco.MjData) -> None:
+        """Puts the user's applied loads back after the step."""
+        if self._user is not None:
+            data.xfrc_applied[:] = self._user
+        self._user = None
+
+    def apply(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Writes user loads + FE wrenches into ``data.xfrc_applied`` (no qfrc_passive term)."""
+        if self._user is None:  # called outside a bracketed step: take the loads as they are
+            self._user = data.xfrc_applied.copy()
+        w, pose = self.wrenches(data)
+        force, torque = slave_wrench_world(pose, w)
+        point = np.concatenate([pose.point, pose.point])
+        rows = at_com(
+            np.concatenate([force, -force]),
+            np.concatenate([torque, -torque]),
+            point,
+            data.xipos[self._bodies],
+        )
+        xfrc = self._user.copy()
+        np.add.at(xfrc, self._bodies, rows)
+        data.xfrc_applied[:] = xfrc
+
+    def commit(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """After an accepted step: every scheme decides whether to solve, and commits."""
+        for scheme, q in zip(self.schemes, self.motion(data)):
+            scheme.accept(q, data.time)
+
+    def observe(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """Per disc: wrench on the slave (master frame) and stress of the last FE solve (SI)."""
+        w, _ = self.wrenches(data)
+        out = {"force_N": w[:, :3], "moment_Nm": w[:, 3:]}
+        if self.stress is not None:
+            rows = [self.stress(s) for s in self.schemes]
+            for key in rows[0]:
+                out[key] = np.array([r[key] for r in rows])
+        return out
+
+    def counters(self) -> dict[str, dict[str, float]]:
+        """FE solves and FE wall time per disc."""
+        return {
+            n: {"fe_solves": s.counters.solves, "fe_wall_s": round(s.counters.wall_s, 3)}
+            for n, s in zip(self.names, self.schemes)
+        }

@@ -1,0 +1,221 @@
+"""How often the FE disc is solved: every integrator stage, or far less with a predictor.
+
+A scheme serves one FE disc. ``predict(q, t)`` is called at every force evaluation (all RK4
+stages) and must not change the FE history; ``accept(q, t)`` is called once per accepted step
+and decides whether to solve and commit. ``t`` is the simulation time [s]; the FE time step of a
+solve is the time since the last committed solve.
+
+* ``EveryStage``: the reference; solves at every stage and at every accepted step.
+* ``Regression``: the paper's method; a weighted linear regression of recent FE outputs against
+  the prescribed motion, re-solved when the motion leaves the neighbourhood of the samples.
+* ``Tangent``: first-order prediction from the FE's consistent 6x6 tangent about the last solve,
+  with an error indicator (scaled motion since the solve, plus a periodic check solve whose
+  prediction error adapts the motion tolerance).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Protocol
+
+import numpy as np
+
+
+class Solution(Protocol):
+    """What a scheme needs of an FE solution."""
+
+    wrench: np.ndarray
+    tangent: np.ndarray | None
+
+
+class DiscSolver(Protocol):
+    """What a scheme needs of an FE disc (``spine_mj.fe.disc.Disc`` provides it)."""
+
+    def solve_motion(self, q: np.ndarray, dt: float | None = None, *, tangent: bool = True):
+        """Equilibrium at motion q (6,), without changing the FE history."""
+
+    def commit(self, sol) -> None:
+        """Accepts a solution: updates the history and the next initial guess."""
+
+
+@dataclasses.dataclass
+class Counters:
+    """FE solves and FE wall time of one disc [s]."""
+
+    solves: int = 0
+    wall_s: float = 0.0
+
+
+@dataclasses.dataclass(frozen=True)
+class MotionScale:
+    """Size of a motion change for the error indicators: translation [m] and rotation [rad]."""
+
+    translation_m: float = 2e-5
+    rotation_rad: float = 2e-3
+
+    def norm(self, dq: np.ndarray) -> float:
+        """Largest scaled component of a motion change dq (6,)."""
+        t = np.abs(dq[:3]).max() / self.translation_m
+        r = np.abs(dq[3:]).max() / self.rotation_rad
+        return float(max(t, r))
+
+
+class Scheme:
+    """Common state: the disc, the last committed solution and the counters."""
+
+    name = "scheme"
+
+    def __init__(self, disc: DiscSolver, *, tangent: bool = False):
+        self.disc = disc
+        self.counters = Counters()
+        self._needs_tangent = tangent
+        self.q_ref = np.zeros(6)
+        self.t_ref = 0.0
+        self.solution = self._solve(self.q_ref, None, tangent=tangent)
+        self.disc.commit(self.solution)
+
+    def _solve(self, q: np.ndarray, dt: float | None, *, tangent: bool):
+        """One FE solve; ``dt`` None or <= 0 is quasi-static."""
+        start = time.perf_counter()
+        sol = self.disc.solve_motion(q, dt if dt is None or dt > 0 else None, tangent=tangent)
+        self.counters.solves += 1
+        self.counters.wall_s += time.perf_counter() - start
+        return sol
+
+    def _commit(self, q: np.ndarray, t: float, sol) -> None:
+        self.disc.commit(sol)
+        self.q_ref, self.t_ref, self.solution = q.copy(), t, sol
+
+    @property
+    def wrench(self) -> np.ndarray:
+        """Wrench of the last committed solution (6,)."""
+        return self.solution.wrench
+
+    def predict(self, q: np.ndarray, t: float) -> np.ndarray:
+        """The wrench (6,) at motion q and time t."""
+        raise NotImplementedError
+
+    def accept(self, q: np.ndarray, t: float) -> None:
+        """Called once per accepted step, at motion q and time t."""
+        raise NotImplementedError
+
+
+class EveryStage(Scheme):
+    """Solve the FE at every force evaluation and at every accepted step (the reference)."""
+
+    name = "every-stage"
+
+    def predict(self, q, t):  # noqa: D102
+        if t <= self.t_ref and np.array_equal(q, self.q_ref):
+            return self.solution.wrench
+        return self._solve(q, t - self.t_ref, tangent=False).wrench
+
+    def accept(self, q, t):  # noqa: D102
+        self._commit(q, t, self._solve(q, t - self.t_ref, tangent=False))
+
+
+class Tangent(Scheme):
+    """W(q) = W_ref + K_ref (q - q_ref); re-solve when the scaled motion change reaches 1.
+
+    A check solve also happens every ``check_every_s``; its relative prediction error tunes the
+    motion scale: halved above ``target_error``, grown by 25 % below a quarter of it (bounded).
+    """
+
+    name = "tangent"
+
+    def __init__(
+        self,
+        disc: DiscSolver,
+        *,
+        scale: MotionScale = MotionScale(),  # noqa: B008
+        check_every_s: float = 2e-3,
+        target_error: float = 2e-3,
+    ):
+        super().__init__(disc, tangent=True)
+        self.scale, self.initial_scale = scale, scale
+        self.check_every_s, self.target_error = check_every_s, target_error
+        self.errors: list[float] = []
+
+    def predict(self, q, t):  # noqa: D102
+        return self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
+
+    def accept(self, q, t):  # noqa: D102
+        if self.scale.norm(q - self.q_ref) < 1.0 and t - self.t_ref < self.check_every_s:
+            return
+        predicted = self.predict(q, t)
+        sol = self._solve(q, t - self.t_ref, tangent=True)
+        size = max(np.linalg.norm(sol.wrench[:3]), 1e-9), max(np.linalg.norm(sol.wrench[3:]), 1e-12)
+        err = max(
+            np.linalg.norm(predicted[:3] - sol.wrench[:3]) / size[0],
+            np.linalg.norm(predicted[3:] - sol.wrench[3:]) / size[1],
+        )
+        self.errors.append(float(err))
+        self._adapt(err)
+        self._commit(q, t, sol)
+
+    def _adapt(self, err: float) -> None:
+        factor = 0.5 if err > self.target_error else 1.25 if err < 0.25 * self.target_error else 1.0
+        lo, hi = 1e-3, 4.0
+        t = np.clip(
+            self.scale.translation_m * factor,
+            lo * self.initial_scale.translation_m,
+            hi * self.initial_scale.translation_m,
+        )
+        r = np.clip(
+            self.scale.rotation_rad * factor,
+            lo * self.initial_scale.rotation_rad,
+            hi * self.initial_scale.rotation_rad,
+        )
+        self.scale = MotionScale(float(t), float(r))
+
+
+class Regression(Scheme):
+    """The paper's efficiency method: weighted linear regression of recent FE outputs.
+
+    The last ``samples`` committed solves (q_i, W_i) are fitted by W ~ a + B (q - q_last) with
+    weights 1 / (d_i + 0.1), d_i the scaled distance of q_i from q (minimum-norm least squares
+    while fewer than seven samples span the six motion directions). A new solve is made when the
+    motion is farther than 1 (scaled) from every sample, or every ``check_every_s``.
+    """
+
+    name = "regression"
+
+    def __init__(
+        self,
+        disc: DiscSolver,
+        *,
+        scale: MotionScale = MotionScale(),  # noqa: B008
+        samples: int = 12,
+        check_every_s: float = 2e-3,
+    ):
+        super().__init__(disc, tangent=False)
+        self.scale, self.capacity, self.check_every_s = scale, samples, check_every_s
+        self.qs: list[np.ndarray] = [self.q_ref.copy()]
+        self.ws: list[np.ndarray] = [self.solution.wrench.copy()]
+
+    def _distances(self, q: np.ndarray) -> np.ndarray:
+        return np.array([self.scale.norm(q - qi) for qi in self.qs])
+
+    def predict(self, q, t):  # noqa: D102
+        d = self._distances(q)
+        if len(self.qs) < 2:
+            return self.ws[0]
+        q0 = self.qs[-1]
+        x = np.hstack([np.ones((len(self.qs), 1)), np.array(self.qs) - q0])
+        w = 1.0 / (d + 0.1)
+        coef, *_ = np.linalg.lstsq(x * w[:, None], np.array(self.ws) * w[:, None], rcond=None)
+        return np.concatenate([[1.0], q - q0]) @ coef
+
+    def accept(self, q, t):  # noqa: D102
+        if self._distances(q).min() < 1.0 and t - self.t_ref < self.check_every_s:
+            return
+        sol = self._solve(q, t - self.t_ref, tangent=False)
+        self._commit(q, t, sol)
+        self.qs.append(q.copy())
+        self.ws.append(sol.wrench.copy())
+        del self.qs[: -self.capacity], self.ws[: -self.capacity]
+
+
+SCHEMES = {"every-stage": EveryStage, "regression": Regression, "tangent": Tangent}
+"""Scheme classes by the name of ``--coupling``."""

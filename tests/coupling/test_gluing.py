@@ -1,0 +1,168 @@
+import types
+
+import mujoco
+import numpy as np
+import pytest
+
+from spine_mj.bushings.params import BushingTable
+from spine_mj.bushings.passive import Bushings
+from spine_mj.coupling.callback import passive_forces
+from spine_mj.coupling.fe_discs import FeDiscs
+from spine_mj.coupling.gluing import relative_motion
+from spine_mj.coupling.pairs import SitePairs
+from spine_mj.coupling.schemes import EveryStage, MotionScale, Regression, Tangent
+from spine_mj.kinematics import rotation_matrix
+
+K = np.diag([2e4, 3e4, 5e4, 4.0, 6.0, 3.0])
+
+XML = """<mujoco><option timestep="1e-4" integrator="RK4" gravity="0 0 0"/><worldbody>
+<body name="master" pos="0 0 0.1"><geom type="box" size=".02 .02 .01" mass="1"/>
+  <site name="D_inf" pos="0.003 0.001 -0.012" quat="0.9 0.1 0.3 0.2"/></body>
+<body name="slave" pos="0 0 0.07"><freejoint/><geom type="box" size=".02 .02 .01" mass="0.5"/>
+  <site name="D_sup" pos="0.003 0.001 0.018" quat="0.9 0.1 0.3 0.2"/></body>
+</worldbody></mujoco>"""
+
+
+class LinearDisc:
+    """Test double of an FE disc: W = -K q, tangent -K; records commits."""
+
+    def __init__(self, k):
+        self.k, self.commits, self.solves = k, [], 0
+
+    def solve_motion(self, q, dt=None, *, tangent=True):
+        self.solves += 1
+        return types.SimpleNamespace(q=np.array(q), wrench=-self.k @ q, tangent=-self.k)
+
+    def commit(self, sol):
+        self.commits.append(sol.q.copy())
+
+
+def model():
+    return mujoco.MjModel.from_xml_string(XML)
+
+
+def displaced(m, seed=0):
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(seed)
+    d.qpos[:3] += rng.normal(scale=1e-4, size=3)
+    q = np.zeros(4)
+    mujoco.mju_axisAngle2Quat(q, rng.normal(size=3) / 3, 0.01)
+    mujoco.mju_mulQuat(d.qpos[3:7], d.qpos[3:7].copy(), q)
+    return d
+
+
+def test_relative_motion_is_eq_4_to_9():
+    m = model()
+    pairs = SitePairs.bind(m, ["D"])
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        d = mujoco.MjData(m)
+        shift, rotvec = rng.normal(scale=1e-3, size=3), rng.normal(scale=0.4, size=3)
+        d.qpos[:3] += shift
+        mujoco.mju_mat2Quat(d.qpos[3:7], rotation_matrix(rotvec[None])[0].ravel())
+        mujoco.mj_kinematics(m, d)
+        q = relative_motion(pairs.pose(d, velocities=False))[0]
+        a = d.site("D_inf").xmat.reshape(3, 3)  # master frame A_A
+        delta = a.T @ (d.site("D_sup").xpos - d.site("D_inf").xpos) - pairs.neutral_offset[0]
+        np.testing.assert_allclose(q[:3], delta, atol=1e-14)  # eq 4 (from neutral)
+        rel = a.T @ d.site("D_sup").xmat.reshape(3, 3)  # A_BA
+        np.testing.assert_allclose(rotation_matrix(q[None, 3:])[0], rel, atol=1e-12)
+
+
+def test_wrench_transfer_conserves_momentum_and_keeps_user_loads():
+    m = model()
+    d = displaced(m)
+    fe = FeDiscs(m, ["D"], [EveryStage(LinearDisc(K))])
+    d.xfrc_applied[2] = [1.0, 2.0, 3.0, 0.1, 0.2, 0.3]
+    user = d.xfrc_applied.copy()
+    with passive_forces(m, fe.apply):
+        fe.begin_step(d)
+        mujoco.mj_forward(m, d)
+        added = d.xfrc_applied - user
+        fe.end_step(d)
+    np.testing.assert_array_equal(d.xfrc_applied, user)
+    f = added[:, :3]
+    torque_about_origin = added[:, 3:] + np.cross(d.xipos, f)
+    np.testing.assert_allclose(f.sum(0), 0.0, atol=1e-12)
+    np.testing.assert_allclose(torque_about_origin.sum(0), 0.0, atol=1e-12)
+    assert np.abs(f[2]).max() > 1.0  # the slave is pushed back
+
+
+def run(element, m, d, steps):
+    out = []
+    with passive_forces(m, element.apply):
+        for _ in range(steps):
+            if hasattr(element, "begin_step"):
+                element.begin_step(d)
+            mujoco.mj_step(m, d)
+            if hasattr(element, "end_step"):
+                element.end_step(d)
+                mujoco.mj_kinematics(m, d)
+                element.commit(m, d)
+            out.append(d.qpos.copy())
+    return np.array(out)
+
+
+def test_linear_fe_disc_matches_a_bushing_with_its_6x6_stiffness():
+    m = model()
+    fe = FeDiscs(m, ["D"], [EveryStage(LinearDisc(K))])
+    bushing = Bushings.bind(m, BushingTable(("D",), K[None], np.zeros((1, 6, 6)), "test"))
+    a = run(fe, m, displaced(m), 300)
+    b = run(bushing, m, displaced(m), 300)
+    scale = np.abs(b - b[0]).max()
+    assert scale > 1e-5
+    assert np.abs(a - b).max() < 2e-3 * scale
+
+
+def test_rk4_stages_do_not_advance_the_fe_history():
+    m = model()
+    disc = LinearDisc(K)
+    fe = FeDiscs(m, ["D"], [EveryStage(disc)])
+    d = displaced(m)
+    with passive_forces(m, fe.apply):
+        for _ in range(3):
+            mujoco.mj_forward(m, d)  # repeated evaluations of the same state
+        fe.begin_step(d)
+        mujoco.mj_step(m, d)  # 4 stages
+        fe.end_step(d)
+    assert len(disc.commits) == 1  # only the initial state; no stage was committed
+    mujoco.mj_kinematics(m, d)
+    fe.commit(m, d)
+    assert len(disc.commits) == 2
+    np.testing.assert_allclose(disc.commits[-1], fe.motion(d)[0])
+
+
+def test_every_stage_solves_four_times_per_step_plus_the_commit():
+    m = model()
+    disc = LinearDisc(K)
+    run(FeDiscs(m, ["D"], [EveryStage(disc)]), m, displaced(m), 10)
+    # initial solve; the first step starts away from it (5 solves); then stage 1 reuses the
+    # committed solve of the previous step (4 solves a step)
+    assert disc.solves == 1 + 5 + 9 * 4
+
+
+@pytest.mark.parametrize(("scheme", "tolerance"), [(Tangent, 0.01), (Regression, 0.03)])
+def test_predictors_follow_the_reference_with_far_fewer_solves(scheme, tolerance):
+    m = model()
+    ref_disc, disc = LinearDisc(K), LinearDisc(K)
+    a = run(FeDiscs(m, ["D"], [EveryStage(ref_disc)]), m, displaced(m), 400)
+    b = run(FeDiscs(m, ["D"], [scheme(disc, scale=MotionScale(5e-5, 5e-3))]), m, displaced(m), 400)
+    scale = np.abs(a - a[0]).max()
+    assert np.abs(a - b).max() < tolerance * scale
+    assert disc.solves * 20 <= ref_disc.solves
+
+
+def test_the_tangent_scheme_is_exact_for_a_linear_disc():
+    disc = LinearDisc(K)
+    s = Tangent(disc)
+    q = np.array([1e-4, 0, 2e-5, 0.01, 0, 0])
+    np.testing.assert_allclose(s.predict(q, 0.01), -K @ q)
+    s.accept(q, 0.01)  # beyond the motion scale: a check solve
+    assert s.errors[-1] < 1e-12 and disc.solves == 2
+
+
+def test_coupled_runs_are_reproducible_bit_for_bit():
+    m = model()
+    a = run(FeDiscs(m, ["D"], [Tangent(LinearDisc(K))]), m, displaced(m), 100)
+    b = run(FeDiscs(m, ["D"], [Tangent(LinearDisc(K))]), m, displaced(m), 100)
+    np.testing.assert_array_equal(a, b)
