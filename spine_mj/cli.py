@@ -68,6 +68,11 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--region", default="cervical")
     info.add_argument("--json", action="store_true")
     info.set_defaults(run=_info)
+    cyl = sub.add_parser("cylinder", help="the co-simulation test model against beam theory")
+    cyl.add_argument("--loading", default="axial", help="axial, flexion, torsion or transverse")
+    cyl.add_argument("--coupling", default="tangent", help="every-stage, regression or tangent")
+    cyl.add_argument("--json", action="store_true")
+    cyl.set_defaults(run=_cylinder)
     view = sub.add_parser("view", help="open the rerun recording of a run folder")
     view.add_argument("folder", type=Path)
     view.set_defaults(run=_view)
@@ -191,6 +196,23 @@ def _info(args) -> int:
             print(f"{key:<12}{value['count']:>4}  {', '.join(value['names'])}")
         else:
             print(f"{key:<12}{value}")
+    return 0
+
+
+def _cylinder(args) -> int:
+    from spine_mj.protocols.cylinder import cylinder_case
+
+    result = cylinder_case(args.loading, coupling=args.coupling)
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"{result['loading']}: {result['quantity']}")
+    for key in ("cosim", "theory", "bushing"):
+        print(f"  {key:<8}{result[key]:.6e}")
+    print(
+        f"  error {result['error_percent']:.3f} % "
+        f"(bushing {result['bushing_error_percent']:.3f} %), {result['fe_solves']} FE solves"
+    )
     return 0
 
 

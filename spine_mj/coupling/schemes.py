@@ -60,6 +60,17 @@ class MotionScale:
         r = np.abs(dq[3:]).max() / self.rotation_rad
         return float(max(t, r))
 
+    def wrench_error(self, predicted: np.ndarray, solved: np.ndarray, previous: np.ndarray):
+        """Relative error of a predicted wrench, moments divided by the length t/r of the scale.
+
+        Relative to the larger of the solved and the previous wrench, so that a wrench near zero
+        (a moment under a pure axial load) does not read as a large error.
+        """
+        arm = self.translation_m / self.rotation_rad
+        flat = lambda w: np.concatenate([w[:3], w[3:] / arm])  # noqa: E731
+        size = max(np.linalg.norm(flat(solved)), np.linalg.norm(flat(previous)), 1e-300)
+        return float(np.linalg.norm(flat(predicted) - flat(solved)) / size)
+
 
 class Scheme:
     """Common state: the disc, the last committed solution and the counters."""
@@ -145,11 +156,7 @@ class Tangent(Scheme):
             return
         predicted = self.predict(q, t)
         sol = self._solve(q, t - self.t_ref, tangent=True)
-        size = max(np.linalg.norm(sol.wrench[:3]), 1e-9), max(np.linalg.norm(sol.wrench[3:]), 1e-12)
-        err = max(
-            np.linalg.norm(predicted[:3] - sol.wrench[:3]) / size[0],
-            np.linalg.norm(predicted[3:] - sol.wrench[3:]) / size[1],
-        )
+        err = self.scale.wrench_error(predicted, sol.wrench, self.solution.wrench)
         self.errors.append(float(err))
         self._adapt(err)
         self._commit(q, t, sol)
