@@ -45,7 +45,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--compression", type=_finite, default=0.0, help="compressive force [N]")
     p.add_argument("--gravity", action="store_true", help="gravity on (off by default)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--no-ligaments", action="store_true", help="bushing discs only")
+    p.add_argument("--no-ligaments", action="store_true", help="leave the ligaments out")
+    p.add_argument("--no-contacts", action="store_true", help="leave the contacts out")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -95,7 +96,12 @@ def _plugins() -> list:
 def _load(args):
     from spine_mj.model import load
 
-    return load(args.region, preload_N=args.compression, ligaments=not args.no_ligaments)
+    return load(
+        args.region,
+        preload_N=args.compression,
+        ligaments=not args.no_ligaments,
+        contacts=not args.no_contacts,
+    )
 
 
 def _moment(args):

@@ -12,6 +12,7 @@ import mujoco
 from spine_mj.anatomy import REGIONS, Anatomy, load_anatomy
 from spine_mj.bushings.params import load_bushings, preload_factor
 from spine_mj.bushings.passive import Bushings
+from spine_mj.contacts.passive import bind_contacts
 from spine_mj.coupling.callback import compile_spec, passive_forces
 from spine_mj.errors import InputError
 from spine_mj.ligaments.passive import bind_ligaments
@@ -79,7 +80,20 @@ class SpineModel:
             yield
 
 
-def load(region: str, *, preload_N: float = 0.0, ligaments: bool = True) -> SpineModel:
+CONTACT_IMPACT_FLOOR = 0.03
+"""Impact-velocity floor of the spine's contacts [m/s]. With eq 22's damping D ~ 1 / v_impact,
+contacts that close at 10 mm/s bring the fastest mode within 5-7 % of RK4's stability limit at
+the model steps; 30 mm/s keeps a margin (``benchmarks/contacts.py --stability``). Slower impacts
+are damped as if they had hit at 30 mm/s."""
+
+
+def load(
+    region: str,
+    *,
+    preload_N: float = 0.0,
+    ligaments: bool = True,
+    contacts: bool = True,
+) -> SpineModel:
     """Loads a spine region from the committed MJCF and binds its force elements.
 
     Args:
@@ -88,6 +102,8 @@ def load(region: str, *, preload_N: float = 0.0, ligaments: bool = True) -> Spin
             (Gardner-Morse & Stokes 2004 factors); ignored for the cervical spine.
         ligaments: bind the ligaments (49 cervical, 35 lumbar); without them the tendons of the
             MJCF carry no force.
+        contacts: bind the facet, spinous-process and upper-cervical contacts (23 cervical, 15
+            lumbar).
 
     Returns:
         The :class:`SpineModel`.
@@ -103,4 +119,8 @@ def load(region: str, *, preload_N: float = 0.0, ligaments: bool = True) -> Spin
     elements: dict[str, ForceElement] = {"bushings": Bushings.bind(model, table)}
     if ligaments:
         elements["ligaments"] = bind_ligaments(model, region)
+    if contacts:
+        elements["contacts"] = bind_contacts(
+            model, region, impact_velocity_floor=CONTACT_IMPACT_FLOOR
+        )
     return SpineModel(region, anatomy, spec, model, elements)

@@ -47,6 +47,8 @@ def _peaks(run: Run, element: str) -> dict:
     """Per item, the peak magnitude of every observed quantity (vectors: Euclidean norm)."""
     out: dict[str, dict[str, float]] = {}
     for quantity, series in run.elements[element].items():
+        if quantity in ("point_m", "force_vector_N"):  # where, not how much
+            continue
         mags = np.linalg.norm(series, axis=2) if series.ndim == 3 else np.abs(series)
         for i, item in enumerate(run.element_names[element]):
             out.setdefault(item, {})[f"peak_{quantity}"] = float(mags[:, i].max())

@@ -33,4 +33,4 @@ def lumbar():
 def lumbar_bushings():
     from spine_mj.model import load
 
-    return load("lumbar", ligaments=False)
+    return load("lumbar", ligaments=False, contacts=False)

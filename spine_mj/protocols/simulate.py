@@ -229,6 +229,9 @@ def simulate(
     recorder = Recorder(spine, SitePairs.bind(model, spine.levels))
     n_steps = int(round(duration_s / model.opt.timestep))
     every = max(1, int(round(record_every_s / model.opt.timestep)))
+    for element in spine.elements.values():
+        if hasattr(element, "reset"):  # evolving state starts afresh with every run
+            element.reset()
     committers = [e for e in spine.elements.values() if hasattr(e, "commit")]
     bracket = [e for e in spine.elements.values() if hasattr(e, "begin_step")]
     show = progress and sys.stderr.isatty()

@@ -16,6 +16,10 @@ from spine_mj.protocols.loads import mode_axis
 from spine_mj.protocols.simulate import Run
 
 BONE = (227, 217, 201)
+POINT_KEYS = ("point_m", "force_vector_N")
+"""Per-item vectors drawn in 3D rather than plotted as series."""
+ARROW_M_PER_N = 2e-4
+"""Drawn length of contact-force arrows [m per N]."""
 
 
 def write_recording(run: Run, path: Path, *, mesh_dir: Path = MESH_DIR) -> Path:
@@ -34,6 +38,7 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
 
     Entities: ``world/<body>`` (transform over ``sim_time``) with a static ``bone`` mesh,
     ``world/ligaments`` (line strips through the viapoints, coloured by tension),
+    ``world/contacts`` (contact-force arrows at the contact points),
     ``rotation/<level>`` (rotation about the mode's axis, deg), and ``<element>/<quantity>/<item>``
     for every scalar or vector observation of the force elements (vectors as their component on
     the mode's axis for moments, as magnitudes otherwise).
@@ -66,7 +71,11 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
         tension = run.elements[element].get("tension_N")
         _paths(rec, f"world/{element}", run.time_s, points, sizes, tension)
     for element, quantities in run.elements.items():
+        if "point_m" in quantities and "force_vector_N" in quantities:
+            _arrows(rec, f"world/{element}", run.time_s, quantities)
         for quantity, series in quantities.items():
+            if quantity in POINT_KEYS:
+                continue
             values = _scalar(quantity, series, axis)
             for i, item in enumerate(run.element_names[element]):
                 _series(rec, f"{element}/{quantity}/{item}", times, values[:, i], item)
@@ -84,6 +93,21 @@ def _paths(rec, entity: str, time_s, points, sizes, tension) -> None:
         )
         rec.set_time("sim_time", duration=float(t))
         rec.log(entity, rr.LineStrips3D(strips, radii=0.0005, colors=colors))
+
+
+def _arrows(rec, entity: str, time_s, quantities: dict) -> None:
+    """Contact forces as arrows at the contact points (only where in contact)."""
+    for i, t in enumerate(time_s):
+        on = quantities["force_N"][i] > 0
+        rec.set_time("sim_time", duration=float(t))
+        rec.log(
+            entity,
+            rr.Arrows3D(
+                origins=quantities["point_m"][i][on],
+                vectors=quantities["force_vector_N"][i][on] * ARROW_M_PER_N,
+                colors=[[255, 160, 0]],
+            ),
+        )
 
 
 def _scalar(quantity: str, series: np.ndarray, axis: int) -> np.ndarray:

@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from spine_mj.anatomy import REGIONS, Anatomy, Segment, load_anatomy
+from spine_mj.contacts.placement import add_contacts
 from spine_mj.ligaments.paths import add_ligaments
 from spine_mj.meshes import mesh_file, write_meshes
 from spine_mj.xml import XML_DIR, model_path
@@ -32,11 +33,12 @@ MESH_DIR_FROM_XML = "../../assets/meshes"
 """``assets/meshes`` seen from ``spine_mj/xml`` (MuJoCo resolves meshdir from the model file)."""
 
 
-def build_spec(anatomy: Anatomy, *, ligaments: bool = True) -> mujoco.MjSpec:
+def build_spec(anatomy: Anatomy, *, ligaments: bool = True, contacts: bool = True) -> mujoco.MjSpec:
     """The MjSpec of a region.
 
-    Bodies, joints, inertia, visual meshes, disc reference sites and, unless ``ligaments`` is
-    False, the ligament paths (viapoint sites and spatial tendons, named like ``ALL_C5_C6``).
+    Bodies, joints, inertia, visual meshes, disc reference sites and, unless switched off, the
+    ligament paths (viapoint sites and spatial tendons, named like ``ALL_C5_C6``) and the contact
+    geometry (``FJ_C5_C6_l_sphere`` / ``FJ_C5_C6_l_plane`` sites).
     """
     spec = mujoco.MjSpec()
     spec.modelname = f"spine_mj_{anatomy.region}"
@@ -54,6 +56,8 @@ def build_spec(anatomy: Anatomy, *, ligaments: bool = True) -> mujoco.MjSpec:
         parent, parent_seg = body, seg
     if ligaments:
         add_ligaments(spec, anatomy)
+    if contacts:
+        add_contacts(spec, anatomy)
     return spec
 
 

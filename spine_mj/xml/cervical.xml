@@ -26,6 +26,9 @@
       <site name="LF_C7_T1_0" size="0.0006" pos="-0.0172162 0 -0.00178728" group="4" rgba="0.85 0.65 0.2 1"/>
       <site name="CL_C7_T1_l_0" size="0.0006" pos="-0.0113586 0.0182 0.00708338" group="4" rgba="0.85 0.65 0.2 1"/>
       <site name="CL_C7_T1_r_0" size="0.0006" pos="-0.0113586 -0.0182 0.00708338" group="4" rgba="0.85 0.65 0.2 1"/>
+      <site name="FJ_C7_T1_l_plane" size="0.006 0.0002" pos="-0.0150728 0.0184698 0.00777571" quat="0.923764 -0.0353832 -0.381044 0.0145952" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+      <site name="FJ_C7_T1_r_plane" size="0.006 0.0002" pos="-0.0150728 -0.0184698 0.00777571" quat="0.923764 0.0353832 -0.381044 -0.0145952" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+      <site name="SP_C7_T1_plane" size="0.0076 0.0002" pos="-0.0535185 0 -0.0235401" quat="0.865103 0 -0.501595 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
       <body name="C7" pos="-0.00328306 0 0.017503" quat="0.99707 0 -0.0764922 0">
         <inertial pos="5.46e-07 0 4.9997e-05" quat="0.5 0.5 -0.5 0.5" mass="0.22" diaginertia="0.00043 0.00022 0.00022"/>
         <joint name="C7_tx" type="slide" axis="1 0 0"/>
@@ -47,6 +50,12 @@
         <site name="CL_C7_T1_r_1" size="0.0006" pos="-0.0149619 -0.0174 -0.00558682" group="4" rgba="0.85 0.65 0.2 1"/>
         <site name="CL_C6_C7_l_0" size="0.0006" pos="-0.0107644 0.0199 0.0124684" group="4" rgba="0.85 0.65 0.2 1"/>
         <site name="CL_C6_C7_r_0" size="0.0006" pos="-0.0107644 -0.0199 0.0124684" group="4" rgba="0.85 0.65 0.2 1"/>
+        <site name="FJ_C6_C7_l_plane" size="0.00625 0.0002" pos="-0.0136047 0.0197031 0.0127253" quat="0.923764 -0.0353832 -0.381044 0.0145952" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+        <site name="FJ_C6_C7_r_plane" size="0.00625 0.0002" pos="-0.0136047 -0.0197031 0.0127253" quat="0.923764 0.0353832 -0.381044 -0.0145952" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+        <site name="FJ_C7_T1_l_sphere" size="0.006" pos="-0.0169635 0.0188224 -0.0025737" group="4" rgba="0.95 0.55 0.1 0.6"/>
+        <site name="FJ_C7_T1_r_sphere" size="0.006" pos="-0.0169635 -0.0188224 -0.0025737" group="4" rgba="0.95 0.55 0.1 0.6"/>
+        <site name="SP_C6_C7_plane" size="0.0076 0.0002" pos="-0.0619207 0 -0.00917705" quat="0.971856 0 -0.235574 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+        <site name="SP_C7_T1_sphere" size="0.003" pos="-0.0590358 0 -0.0304067" group="4" rgba="0.95 0.55 0.1 0.6"/>
         <body name="C6" pos="-0.000152785 0 0.018474" quat="0.999999 0 -0.00136864 0">
           <inertial pos="-2.544e-06 0 4.9935e-05" quat="0.5 0.5 -0.5 0.5" mass="0.24" diaginertia="0.00047 0.00024 0.00024"/>
           <joint name="C6_tx" type="slide" axis="1 0 0"/>
@@ -68,6 +77,12 @@
           <site name="CL_C6_C7_r_1" size="0.0006" pos="-0.0139551 -0.0162 -0.00516686" group="4" rgba="0.85 0.65 0.2 1"/>
           <site name="CL_C5_C6_l_0" size="0.0006" pos="-0.0133184 0.016 0.00788245" group="4" rgba="0.85 0.65 0.2 1"/>
           <site name="CL_C5_C6_r_0" size="0.0006" pos="-0.0133184 -0.016 0.00788245" group="4" rgba="0.85 0.65 0.2 1"/>
+          <site name="FJ_C5_C6_l_plane" size="0.0055 0.0002" pos="-0.0141236 0.0159914 0.00946578" quat="0.931176 -0.0217626 -0.36382 0.00850286" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+          <site name="FJ_C5_C6_r_plane" size="0.0055 0.0002" pos="-0.0141236 -0.0159914 0.00946578" quat="0.931176 0.0217626 -0.36382 -0.00850286" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+          <site name="FJ_C6_C7_l_sphere" size="0.00625" pos="-0.0182134 0.0200693 -0.000925887" group="4" rgba="0.95 0.55 0.1 0.6"/>
+          <site name="FJ_C6_C7_r_sphere" size="0.00625" pos="-0.0182134 -0.0200693 -0.000925887" group="4" rgba="0.95 0.55 0.1 0.6"/>
+          <site name="SP_C5_C6_plane" size="0.0076 0.0002" pos="-0.0509166 0 -0.0112178" quat="0.983896 0 -0.178739 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+          <site name="SP_C6_C7_sphere" size="0.003" pos="-0.0636652 0 -0.0239209" group="4" rgba="0.95 0.55 0.1 0.6"/>
           <body name="C5" pos="-0.0023819 0 0.0171713" quat="0.999475 0 -0.032409 0">
             <inertial pos="-4.9948e-05 0 -2.27e-06" quat="0.5 0.5 -0.5 0.5" mass="0.23" diaginertia="0.00045 0.00023 0.00023"/>
             <joint name="C5_tx" type="slide" axis="1 0 0"/>
@@ -89,6 +104,12 @@
             <site name="CL_C5_C6_r_1" size="0.0006" pos="-0.0119331 -0.0146 -0.00504706" group="4" rgba="0.85 0.65 0.2 1"/>
             <site name="CL_C4_C5_l_0" size="0.0006" pos="-0.00926316 0.0156 0.00888855" group="4" rgba="0.85 0.65 0.2 1"/>
             <site name="CL_C4_C5_r_0" size="0.0006" pos="-0.00926316 -0.0156 0.00888855" group="4" rgba="0.85 0.65 0.2 1"/>
+            <site name="FJ_C4_C5_l_plane" size="0.0063 0.0002" pos="-0.00957198 0.0166298 0.00949002" quat="0.939239 -0.00864139 -0.343141 0.00315704" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+            <site name="FJ_C4_C5_r_plane" size="0.0063 0.0002" pos="-0.00957198 -0.0166298 0.00949002" quat="0.939239 0.00864139 -0.343141 -0.00315704" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+            <site name="FJ_C5_C6_l_sphere" size="0.0055" pos="-0.0159899 0.0161975 -0.00226846" group="4" rgba="0.95 0.55 0.1 0.6"/>
+            <site name="FJ_C5_C6_r_sphere" size="0.0055" pos="-0.0159899 -0.0161975 -0.00226846" group="4" rgba="0.95 0.55 0.1 0.6"/>
+            <site name="SP_C4_C5_plane" size="0.0076 0.0002" pos="-0.0405461 0 -0.0109503" quat="0.980699 0 -0.195523 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+            <site name="SP_C5_C6_sphere" size="0.003" pos="-0.0514333 0 -0.0213575" group="4" rgba="0.95 0.55 0.1 0.6"/>
             <body name="C4" pos="-0.00269935 0 0.0172569" quat="0.998183 0 -0.0602524 0">
               <inertial pos="-2.873e-06 0 4.9917e-05" quat="0.5 0.5 -0.5 0.5" mass="0.23" diaginertia="0.00044 0.00023 0.00023"/>
               <joint name="C4_tx" type="slide" axis="1 0 0"/>
@@ -110,6 +131,12 @@
               <site name="CL_C4_C5_r_1" size="0.0006" pos="-0.00749695 -0.0172 -0.00548984" group="4" rgba="0.85 0.65 0.2 1"/>
               <site name="CL_C3_C4_l_0" size="0.0006" pos="-0.00835165 0.017 0.00587984" group="4" rgba="0.85 0.65 0.2 1"/>
               <site name="CL_C3_C4_r_0" size="0.0006" pos="-0.00835165 -0.017 0.00587984" group="4" rgba="0.85 0.65 0.2 1"/>
+              <site name="FJ_C3_C4_l_plane" size="0.00615 0.0002" pos="-0.00798515 0.0187352 0.00808714" quat="0.923493 0.0908488 -0.370913 -0.0364887" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+              <site name="FJ_C3_C4_r_plane" size="0.00615 0.0002" pos="-0.00798515 -0.0187352 0.00808714" quat="0.923493 -0.0908488 -0.370913 0.0364887" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+              <site name="FJ_C4_C5_l_sphere" size="0.0063" pos="-0.0114835 0.0167255 -0.00119662" group="4" rgba="0.95 0.55 0.1 0.6"/>
+              <site name="FJ_C4_C5_r_sphere" size="0.0063" pos="-0.0114835 -0.0167255 -0.00119662" group="4" rgba="0.95 0.55 0.1 0.6"/>
+              <site name="SP_C3_C4_plane" size="0.0076 0.0002" pos="-0.0401879 0 -0.0105613" quat="0.976311 0 -0.216373 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+              <site name="SP_C4_C5_sphere" size="0.003" pos="-0.0420434 0 -0.0195981" group="4" rgba="0.95 0.55 0.1 0.6"/>
               <body name="C3" pos="-0.00220762 0 0.0179807" quat="0.993317 0 -0.11542 0">
                 <inertial pos="6.926e-06 0 4.9518e-05" quat="0.5 0.5 -0.5 0.5" mass="0.24" diaginertia="0.00046 0.00024 0.00024"/>
                 <joint name="C3_tx" type="slide" axis="1 0 0"/>
@@ -131,6 +158,12 @@
                 <site name="CL_C3_C4_r_1" size="0.0006" pos="-0.00744363 -0.0183 -0.00557268" group="4" rgba="0.85 0.65 0.2 1"/>
                 <site name="CL_C2_C3_l_0" size="0.0006" pos="-0.00926714 0.0169 0.00376995" group="4" rgba="0.85 0.65 0.2 1"/>
                 <site name="CL_C2_C3_r_0" size="0.0006" pos="-0.00926714 -0.0169 0.00376995" group="4" rgba="0.85 0.65 0.2 1"/>
+                <site name="FJ_C2_C3_l_plane" size="0.00615 0.0002" pos="-0.00944786 0.018065 0.00658064" quat="0.900839 0.177256 -0.388864 -0.0765159" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                <site name="FJ_C2_C3_r_plane" size="0.00615 0.0002" pos="-0.00944786 -0.018065 0.00658064" quat="0.900839 -0.177256 -0.388864 0.0765159" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                <site name="FJ_C3_C4_l_sphere" size="0.00615" pos="-0.0112893 0.0177993 -0.00266548" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                <site name="FJ_C3_C4_r_sphere" size="0.00615" pos="-0.0112893 -0.0177993 -0.00266548" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                <site name="SP_C2_C3_plane" size="0.0076 0.0002" pos="-0.0353488 0 0.00519833" quat="0.986462 0 -0.163987 0" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                <site name="SP_C3_C4_sphere" size="0.003" pos="-0.0443266 0 -0.0151563" group="4" rgba="0.95 0.55 0.1 0.6"/>
                 <body name="C2" pos="0.00126335 0 0.0207062" quat="0.994126 0 0.108225 0">
                   <inertial pos="4.9974e-05 0 -1.602e-06" quat="0.5 0.5 -0.5 0.5" mass="0.25" diaginertia="0.00048 0.00025 0.00025"/>
                   <joint name="C2_tx" type="slide" axis="1 0 0"/>
@@ -156,6 +189,12 @@
                   <site name="APL_C0_C2_0" size="0.0006" pos="0.00229177 0 0.0262401" group="4" rgba="0.85 0.65 0.2 1"/>
                   <site name="AL_C0_C2_l_0" size="0.0006" pos="-0.000444643 0.0041 0.0220255" group="4" rgba="0.85 0.65 0.2 1"/>
                   <site name="AL_C0_C2_r_0" size="0.0006" pos="-0.000444643 -0.0041 0.0220255" group="4" rgba="0.85 0.65 0.2 1"/>
+                  <site name="FJ_C2_C3_l_sphere" size="0.00615" pos="-0.0130551 0.016337 -0.0130187" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                  <site name="FJ_C2_C3_r_sphere" size="0.00615" pos="-0.0130551 -0.016337 -0.0130187" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                  <site name="SP_C2_C3_sphere" size="0.003" pos="-0.0344957 0 -0.019605" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                  <site name="LM_C1_C2_l_plane" size="0.00615 0.0002" pos="0.000790202 0.0158721 0.00707917" quat="0.956825 -0.270455 -0.102471 0.0289643" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                  <site name="LM_C1_C2_r_plane" size="0.00615 0.0002" pos="0.000790202 -0.0158721 0.00707917" quat="0.956825 0.270455 -0.102471 -0.0289643" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                  <site name="DENS_C1_C2_sphere" size="0.007" pos="0.00310924 0 0.01704" group="4" rgba="0.95 0.55 0.1 0.6"/>
                   <body name="C1" pos="-0.0250419 0 0.00907985" quat="0.999983 0 -0.00578434 0">
                     <inertial pos="0.0238007 0 0.00445977" quat="0.5 0.5 -0.5 0.5" mass="0.22" diaginertia="0.00042 0.00022 0.00022"/>
                     <joint name="C1_tx" type="slide" axis="1 0 0"/>
@@ -175,6 +214,11 @@
                     <site name="CL_C0_C1_r_0" size="0.0006" pos="0.0233537 -0.0168 0.0141014" group="4" rgba="0.85 0.65 0.2 1"/>
                     <site name="TL_C1_0" size="0.0006" pos="0.0271566 -0.0089 0.00567536" group="4" rgba="0.85 0.65 0.2 1"/>
                     <site name="TL_C1_2" size="0.0006" pos="0.0268658 0.0099 0.00492341" group="4" rgba="0.85 0.65 0.2 1"/>
+                    <site name="OC_C0_C1_l_plane" size="0.00615 0.0002" pos="0.0211205 0.01935 0.0151318" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                    <site name="OC_C0_C1_r_plane" size="0.00615 0.0002" pos="0.0211205 -0.01935 0.0151318" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
+                    <site name="LM_C1_C2_l_sphere" size="0.00615" pos="0.0244632 0.0192744 0.00325403" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                    <site name="LM_C1_C2_r_sphere" size="0.00615" pos="0.0244632 -0.0192744 0.00325403" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                    <site name="DENS_C1_C2_plane" size="0.007 0.0002" pos="0.0357414 0 0.0076339" quat="0.5 -0.5 -0.5 0.5" type="cylinder" group="4" rgba="0.1 0.45 0.95 0.6"/>
                     <body name="head" pos="0.0185309 0 0.0170128" quat="0.998134 0 -0.0610606 0">
                       <inertial pos="0.023 0 0.055" quat="0.929172 0 -0.369647 0" mass="4.69" diaginertia="0.0248113 0.0236 0.0105887"/>
                       <joint name="head_tx" type="slide" axis="1 0 0"/>
@@ -191,6 +235,8 @@
                       <site name="APL_C0_C2_1" size="0.0006" pos="0.009 0 0.0153" group="4" rgba="0.85 0.65 0.2 1"/>
                       <site name="AL_C0_C2_l_1" size="0.0006" pos="0.0081 0.0125 0.0019" group="4" rgba="0.85 0.65 0.2 1"/>
                       <site name="AL_C0_C2_r_1" size="0.0006" pos="0.0081 -0.0125 0.0019" group="4" rgba="0.85 0.65 0.2 1"/>
+                      <site name="OC_C0_C1_l_sphere" size="0.00615" pos="0.0031516 0.01935 0.00441772" group="4" rgba="0.95 0.55 0.1 0.6"/>
+                      <site name="OC_C0_C1_r_sphere" size="0.00615" pos="0.0031516 -0.01935 0.00441772" group="4" rgba="0.95 0.55 0.1 0.6"/>
                     </body>
                   </body>
                 </body>

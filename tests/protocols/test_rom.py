@@ -74,8 +74,10 @@ def test_bad_rom_input(lumbar, kwargs, match):
 
 
 @pytest.mark.parametrize(("region", "moment"), [("cervical", 1.0), ("lumbar", 4.0)])
-def test_ligaments_resist_flexion(region, moment, request):
-    with_ligaments = range_of_motion(request.getfixturevalue(region), "flexion", moment)
-    bushings_only = range_of_motion(load(region, ligaments=False), "flexion", moment)
+def test_ligaments_resist_flexion(region, moment):
+    with_ligaments = range_of_motion(load(region, contacts=False), "flexion", moment)
+    bushings_only = range_of_motion(
+        load(region, ligaments=False, contacts=False), "flexion", moment
+    )
     for level in with_ligaments.levels_deg:
         assert with_ligaments.levels_deg[level] < bushings_only.levels_deg[level], level
