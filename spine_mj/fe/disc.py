@@ -1,0 +1,355 @@
+"""The FE disc between two rigid endplates: prescribed slave motion or load, wrench and tangent.
+
+Frames and units: disc frame = master frame (origin at the lower endplate centre P2, x anterior,
+y left, z up), SI. The slave reference point P1 is at (0, 0, h) undeformed. A motion
+q = (t, theta) is the translation of P1 [m] and its rotation vector [rad]; upper endplate nodes
+follow P1 rigidly (exact finite rotation), lower endplate nodes are fixed.
+"""
+
+import dataclasses
+
+import numpy as np
+
+from spine_mj.errors import InputError
+from spine_mj.fe import assemble, element, hex8, linsolve, newton, rigid, stress, viscoelastic
+from spine_mj.fe.mesh import Mesh
+
+
+@dataclasses.dataclass(frozen=True)
+class State:
+    """Accepted state: displacements (n, 3) [m], motion q (6,), Prony history, last S_inf."""
+
+    u: np.ndarray
+    q: np.ndarray
+    history: np.ndarray
+    s_prev: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class Solution:
+    """A converged (not yet committed) solve.
+
+    Attributes:
+        q: slave motion (translation [m], rotation vector [rad]), shape (6,).
+        wrench: force [N] and moment [N m] about the current slave point that the disc exerts on
+            the slave (upper) body, master frame, shape (6,).
+        tangent: d(wrench)/dq, shape (6, 6), or None if not requested.
+        u: nodal displacements [m], shape (n, 3).
+        newton_iterations: Newton iterations (factorisations) summed over substeps.
+        substeps: number of load substeps used.
+        dt: the time step [s] (None = quasi-static).
+        fields: element kernel output at the solution (stresses, stretches, pressure).
+    """
+
+    q: np.ndarray
+    wrench: np.ndarray
+    tangent: np.ndarray | None
+    u: np.ndarray
+    newton_iterations: int
+    substeps: int
+    dt: float | None
+    fields: element.Result
+    predictor: tuple | None = dataclasses.field(default=None, repr=False, compare=False)
+    """(K_ff factor, K_fu) at the solution, reused to predict the next solve after commit."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Tolerances:
+    """Relative tolerances: force to max(|reaction|, floor mu h^2), displacement to h."""
+
+    force_rtol: float = 1e-6
+    force_floor: float = 1e-3
+    disp_rtol: float = 1e-7
+    max_iter: int = 25
+    max_substeps: int = 16
+
+
+class Disc:
+    """FE disc bound to a mesh and material; holds the accepted state (changed by commit only)."""
+
+    def __init__(
+        self,
+        mesh: Mesh,
+        params: element.Params,
+        *,
+        prony: viscoelastic.Prony = viscoelastic.NONE,
+        backend: str = "superlu",
+        tol: Tolerances = Tolerances(),  # noqa: B008
+    ):
+        self.mesh, self.params, self.prony, self.backend = mesh, params, prony, backend
+        grad, wdet = hex8.reference_gradients(mesh.nodes, mesh.hexes)
+        self.geometry = element.Geometry(grad, wdet, wdet.sum(axis=1))
+        self.pattern = assemble.pattern(mesh.hexes, len(mesh.nodes))
+        lower = mesh.node_sets["lower_endplate"]
+        self.upper = mesh.node_sets["upper_endplate"]
+        fixed = np.zeros(len(mesh.nodes), dtype=bool)
+        fixed[lower] = fixed[self.upper] = True
+        dofs = lambda n: (3 * n[:, None] + np.arange(3)).ravel()  # noqa: E731
+        self.free = dofs(np.flatnonzero(~fixed))
+        self.up_dofs = dofs(self.upper)
+        self.blocks = assemble.blocks(self.pattern, self.free, self.up_dofs)
+        self.p1 = np.array([0.0, 0.0, mesh.height])
+        self.arm = mesh.nodes[self.upper] - self.p1
+        self.fraction = _height_fraction(mesh)
+        mu = 2.0 * float(np.max(params.c10 + params.c01))
+        self._tol = newton.Tolerances(
+            tol.force_rtol,
+            tol.force_floor * mu * mesh.height**2,
+            tol.disp_rtol * mesh.height,
+            tol.max_iter,
+        )
+        self.max_substeps = tol.max_substeps
+        self._predictor = None
+        self.state = self.initial_state()
+
+    @property
+    def state(self) -> State:
+        """The accepted state (set by commit; assigning it drops the cached predictor)."""
+        return self._state
+
+    @state.setter
+    def state(self, value: State) -> None:
+        self._state = value
+        self._predictor = None
+
+    def initial_state(self) -> State:
+        """The undeformed, unloaded state with zero history."""
+        m, ne = len(self.prony.tau), len(self.mesh.hexes)
+        return State(
+            np.zeros_like(self.mesh.nodes),
+            np.zeros(6),
+            np.zeros((m, ne, 8, 6)),
+            np.zeros((ne, 8, 6)),
+        )
+
+    # ---- kinematics -------------------------------------------------------------------------
+    def rigid_displacement(self, q: np.ndarray, points: np.ndarray) -> np.ndarray:
+        """Displacement [m] of points (k, 3) moving rigidly with the slave point."""
+        r = rigid.rotation(q[3:])
+        return q[:3] + (points - self.p1) @ (r - np.eye(3)).T
+
+    def _predict(self, u: np.ndarray, q_old: np.ndarray, q_new: np.ndarray) -> np.ndarray:
+        nodes = self.mesh.nodes
+        step = self.rigid_displacement(q_new, nodes) - self.rigid_displacement(q_old, nodes)
+        out = u + self.fraction[:, None] * step
+        out[self.upper] = self.rigid_displacement(q_new, nodes[self.upper])
+        return out
+
+    # ---- one evaluation ---------------------------------------------------------------------
+    def _evaluator(self, u_full: np.ndarray, dt: float | None):
+        alpha, _, _ = viscoelastic.coefficients(self.prony, dt)
+        s_hist = viscoelastic.history_stress(self.prony, dt, self.state.history, self.state.s_prev)
+        edof = self.pattern.edof
+
+        def evaluate(u_free: np.ndarray, tangent: bool):
+            u = u_full.copy()
+            u[self.free] = u_free
+            res = element.evaluate(
+                u[edof].reshape(-1, 8, 3),
+                self.geometry,
+                self.params,
+                alpha=alpha,
+                s_hist=s_hist,
+                tangent=tangent,
+            )
+            r = assemble.vector(self.pattern, res.force)
+            data = None
+            kff = None
+            if tangent:
+                data = np.bincount(
+                    self.pattern.scatter,
+                    weights=res.tangent.ravel(),
+                    minlength=len(self.pattern.indices),
+                )
+                kff = assemble.extract(self.blocks.ff, data)
+            return r[self.free], r[self.up_dofs], kff, (res, data)
+
+        return evaluate
+
+    # ---- public solves ----------------------------------------------------------------------
+    def solve_motion(
+        self, q: np.ndarray, dt: float | None = None, *, tangent: bool = True
+    ) -> Solution:
+        """Equilibrium with the slave point moved to q (6,); does not change the state."""
+        q = _motion(q)
+        viscoelastic.coefficients(self.prony, dt)  # validates dt
+        return self._march(q, dt, self.state.u, self.state.q, tangent)
+
+    def _march(self, q, dt, u0, q0, tangent) -> Solution:
+        n_sub, last = 1, None
+        while n_sub <= self.max_substeps:
+            try:
+                return self._substeps(q, dt, u0, q0, tangent, n_sub)
+            except newton.SolverError as exc:
+                last, n_sub = exc, 2 * n_sub
+        raise last
+
+    def _substeps(self, q, dt, u0, q0, tangent, n_sub) -> Solution:
+        u, q_prev, iterations = u0, q0, 0
+        for k in range(1, n_sub + 1):
+            q_k = q0 + (q - q0) * k / n_sub
+            u, it = self._predict_linear(u, q_prev, q_k, dt)
+            evaluate = self._evaluator(u.ravel(), dt)
+            u_free, ev, it2 = newton.solve(
+                evaluate,
+                u.ravel()[self.free],
+                self._tol,
+                backend=self.backend,
+                load_step=f"{k}/{n_sub}",
+            )
+            u = u.ravel().copy()
+            u[self.free] = u_free
+            u = u.reshape(-1, 3)
+            q_prev, iterations = q_k, iterations + it + it2
+        w = self._wrench(q, ev[1])
+        k6, pred = self._tangent(q, ev) if tangent else (None, None)
+        return Solution(q, w, k6, u, iterations, n_sub, dt, ev[3][0], pred)
+
+    def _predict_linear(self, u, q_old, q_new, dt):
+        """Consistent predictor: u_f -= K_ff^-1 (r_f + K_fu du_u) at the start state."""
+        if np.array_equal(q_old, q_new):
+            return u, 0
+        new = self._predict(u, q_old, q_new)
+        if self._predictor is not None and u is self.state.u:
+            factor, kfu = self._predictor  # the committed state is converged: r_f = 0
+            out = new.ravel().copy()
+            out[self.free] = u.ravel()[self.free] - factor(kfu @ (new - u).ravel()[self.up_dofs])
+            return out.reshape(-1, 3), 0
+        evaluate = self._evaluator(u.ravel(), dt)
+        try:
+            r_f, _, kff, (_, data) = evaluate(u.ravel()[self.free], True)
+        except element.ElementFailure:
+            return new, 0
+        du_u = (new - u).ravel()[self.up_dofs]
+        kfu = assemble.extract(self.blocks.fu, data)
+        du_f = -self._factor(kff)(r_f + kfu @ du_u)
+        out = u.ravel().copy()
+        out[self.free] += du_f
+        out[self.up_dofs] = new.ravel()[self.up_dofs]
+        return out.reshape(-1, 3), 1
+
+    def _wrench(self, q: np.ndarray, r_up: np.ndarray) -> np.ndarray:
+        f = r_up.reshape(-1, 3)
+        arm = self.arm @ rigid.rotation(q[3:]).T
+        return -np.concatenate([f.sum(axis=0), np.cross(arm, f).sum(axis=0)])
+
+    def _tangent(self, q: np.ndarray, ev) -> np.ndarray:
+        data = ev[3][1]
+        kfu = assemble.extract(self.blocks.fu, data)
+        kuu = assemble.extract(self.blocks.uu, data)
+        r = rigid.rotation(q[3:])
+        arm = self.arm @ r.T
+        nu = len(arm)
+        dg = np.zeros((nu, 3, 6))
+        dg[:, :, :3] = np.eye(3)
+        dg[:, :, 3:] = -rigid.skew(arm) @ rigid.tangent_map(q[3:])
+        dg = dg.reshape(-1, 6)
+        factor = self._factor(ev[2])
+        x = factor(kfu @ dg)
+        df = (kuu @ dg - kfu.T @ x).reshape(nu, 3, 6)
+        f = ev[1].reshape(-1, 3)
+        dforce = -df.sum(axis=0)
+        dmoment = -np.einsum("aij,ajk->ik", rigid.skew(arm), df)
+        dmoment[:, 3:] -= np.einsum("aij,ajk->ik", rigid.skew(f), rigid.skew(arm)) @ (
+            rigid.tangent_map(q[3:])
+        )
+        return np.vstack([dforce, dmoment]), (factor, kfu)
+
+    def _factor(self, k):
+        return linsolve.factorize(k, self.backend)
+
+    def solve_load(
+        self,
+        wrench: np.ndarray,
+        dt: float | None = None,
+        *,
+        steps: int = 1,
+        rtol: float = 1e-6,
+        max_iter: int = 30,
+        max_rotation: float = 0.05,
+    ) -> Solution:
+        """Equilibrium under an applied wrench on the slave (force [N], moment [N m] about P1).
+
+        Newton on q with the consistent 6x6 tangent (each update limited to ``max_rotation``
+        [rad] and 0.05 h), in ``steps`` load increments, doubled automatically when a step
+        fails; does not change the state.
+        """
+        w_ext = _motion(wrench, "wrench")
+        viscoelastic.coefficients(self.prony, dt)  # validates dt
+        if int(steps) != steps or steps < 1:
+            raise InputError(f"steps = {steps!r}: expected an integer >= 1")
+        while True:
+            try:
+                return self._load_steps(w_ext, dt, int(steps), rtol, max_iter, max_rotation)
+            except newton.SolverError:
+                if 2 * steps > self.max_substeps:
+                    raise
+                steps *= 2
+
+    def _load_steps(self, w_ext, dt, steps, rtol, max_iter, max_rotation) -> Solution:
+        h = self.mesh.height
+        f_ext, m_ext = np.linalg.norm(w_ext[:3]), np.linalg.norm(w_ext[3:])
+        scale = (max(f_ext, m_ext / h, 1e-6), max(m_ext, f_ext * h, 1e-6 * h))
+        u, q = self.state.u, self.state.q
+        sol, total, res = None, 0, np.zeros(6)
+        for k in range(1, steps + 1):
+            target = w_ext * k / steps
+            for _ in range(max_iter):
+                if sol is not None:
+                    dq = -np.linalg.solve(sol.tangent, res)
+                    limit = max(
+                        np.abs(dq[:3]).max() / (0.05 * h), np.abs(dq[3:]).max() / max_rotation
+                    )
+                    q = sol.q + dq / max(1.0, limit)
+                new = self._march(q, dt, u, self.state.q if sol is None else sol.q, True)
+                total += new.newton_iterations
+                sol, u = new, new.u
+                res = sol.wrench + target
+                if (
+                    np.linalg.norm(res[:3]) <= rtol * scale[0]
+                    and np.linalg.norm(res[3:]) <= rtol * scale[1]
+                ):
+                    break
+            else:
+                raise newton.SolverError(
+                    f"load control did not converge in {max_iter} iterations",
+                    load_step=f"{k}/{steps}",
+                    element=-1,
+                    residual=float(np.linalg.norm(res)),
+                )
+        return dataclasses.replace(sol, newton_iterations=total)
+
+    def element_stress(self, sol: Solution) -> stress.ElementStress:
+        """Element stresses of a solution (see :mod:`spine_mj.fe.stress`)."""
+        return stress.element_stress(sol.fields, self.params)
+
+    def nucleus_pressure(self, sol: Solution) -> float:
+        """Volume-weighted mean nucleus pressure of a solution [Pa]."""
+        st = self.element_stress(sol)
+        return stress.nucleus_pressure(st, self.mesh, self.geometry.volume)
+
+    def commit(self, sol: Solution) -> None:
+        """Accept a solution: update the Prony history and the initial guess of the next solve."""
+        s_new = sol.fields.S_iso
+        h = viscoelastic.update(self.prony, sol.dt, self.state.history, self.state.s_prev, s_new)
+        self.state = State(sol.u.copy(), sol.q.copy(), h, s_new.copy())
+        self._predictor = sol.predictor  # after the setter, which clears it
+
+
+def _motion(q, name: str = "q") -> np.ndarray:
+    q = np.asarray(q, dtype=float)
+    if q.shape != (6,) or not np.all(np.isfinite(q)):
+        raise InputError(f"{name} = {q!r}: expected 6 finite numbers (3 linear, 3 angular)")
+    return q
+
+
+def _height_fraction(mesh: Mesh) -> np.ndarray:
+    """Fraction of the local height of every node (0 lower endplate, 1 upper endplate)."""
+    top = mesh.nodes[mesh.node_sets["upper_endplate"]]
+    a = np.column_stack([np.ones(len(top)), top[:, :2]])
+    coef = np.linalg.lstsq(a, top[:, 2], rcond=None)[0]
+    z_top = coef[0] + mesh.nodes[:, :2] @ coef[1:]
+    frac = np.clip(mesh.nodes[:, 2] / z_top, 0.0, 1.0)
+    frac[mesh.node_sets["lower_endplate"]] = 0.0
+    frac[mesh.node_sets["upper_endplate"]] = 1.0
+    return frac

@@ -1,0 +1,179 @@
+"""Hex8 element kernel: internal forces and tangents of all elements in one vectorised pass.
+
+Total Lagrangian, 2x2x2 Gauss points. The deviatoric (isochoric Mooney-Rivlin) matrix and the
+tension-only fibres are integrated at the Gauss points; the volumetric energy
+U(Jbar) = kappa/2 (Jbar - 1)^2 - p0 (Jbar - 1) uses the element mean dilatation Jbar = v/V
+(the Q1/P0 mixed formulation with the pressure condensed per element), which does not lock as
+kappa -> infinity.
+"""
+
+import dataclasses
+
+import numpy as np
+
+from spine_mj.errors import NumericalError
+from spine_mj.fe import material
+
+
+class ElementFailure(NumericalError):
+    """An element is inverted (det F <= 0) or produced NaN; ``element`` is its index."""
+
+    def __init__(self, element: int, what: str):
+        super().__init__(f"element {element}: {what}")
+        self.element = element
+
+
+@dataclasses.dataclass(frozen=True)
+class Geometry:
+    """Reference geometry of every element: dN/dX (e, 8, 8, 3), weight x det J (e, 8), V (e,)."""
+
+    grad: np.ndarray
+    wdet: np.ndarray
+    volume: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class Params:
+    """Material constants per element (SI).
+
+    Attributes:
+        c10: Mooney-Rivlin c10 [Pa], shape (e,).
+        c01: Mooney-Rivlin c01 [Pa], shape (e,).
+        kappa: bulk modulus [Pa], shape (e,).
+        p0: initial (pre-)pressure [Pa], shape (e,).
+        fibre_fraction: rebar volume fraction in the element, shape (e,) (0 = no fibre).
+        fibre_modulus: fibre (rebar) Young's modulus [Pa], shape (e,).
+        fibre_dir: unit fibre direction in the reference configuration, shape (e, 3).
+    """
+
+    c10: np.ndarray
+    c01: np.ndarray
+    kappa: np.ndarray
+    p0: np.ndarray
+    fibre_fraction: np.ndarray
+    fibre_modulus: np.ndarray
+    fibre_dir: np.ndarray
+
+    @property
+    def fibre_k(self) -> np.ndarray:
+        """Smeared fibre stiffness = volume fraction x modulus [Pa], shape (e,)."""
+        return self.fibre_fraction * self.fibre_modulus
+
+
+@dataclasses.dataclass(frozen=True)
+class Result:
+    """Kernel output: forces (e, 24), tangents (e, 24, 24) or None, and Gauss-point fields."""
+
+    force: np.ndarray
+    tangent: np.ndarray | None
+    F: np.ndarray  # (e, 8, 3, 3)
+    S: np.ndarray  # second Piola-Kirchhoff stress without the volumetric part, Voigt (e, 8, 6)
+    S_iso: np.ndarray  # elastic isochoric stress before viscous scaling, Voigt (e, 8, 6)
+    pressure_term: np.ndarray  # U'(Jbar) per element [Pa] (= -pressure), (e,)
+    stretch: np.ndarray  # fibre stretch (e, 8)
+    jbar: np.ndarray  # (e,)
+
+
+def deformation_gradient(u_e: np.ndarray, geo: Geometry) -> np.ndarray:
+    """F at every Gauss point, shape (e, 8, 3, 3), from nodal displacements u_e (e, 8, 3)."""
+    return np.eye(3) + np.einsum("eai,egaJ->egiJ", u_e, geo.grad)
+
+
+def _per_gp(x: np.ndarray) -> np.ndarray:
+    return np.repeat(x, 8, axis=0)
+
+
+def strain_displacement(F: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """B0 with dE (engineering Voigt) = B0 du_e, shape (P, 6, 24), from F (P,3,3), G (P,8,3).
+
+    Row v = (I, J): B0[v, 3a + k] = F_kI G_aJ + F_kJ G_aI (the second term only if I != J).
+    """
+    iv, jv = material.IV, material.JV
+    fi, fj = F[:, :, iv].transpose(0, 2, 1), F[:, :, jv].transpose(0, 2, 1)  # (P, 6, 3)
+    gi, gj = g[:, :, iv].transpose(0, 2, 1), g[:, :, jv].transpose(0, 2, 1)  # (P, 6, 8)
+    b = gj[:, :, :, None] * fi[:, :, None, :]
+    b[:, 3:] += gi[:, 3:, :, None] * fj[:, 3:, None, :]
+    return b.reshape(len(F), 6, 24)
+
+
+def evaluate(
+    u_e: np.ndarray,
+    geo: Geometry,
+    prm: Params,
+    *,
+    alpha: float = 1.0,
+    s_hist: np.ndarray | None = None,
+    tangent: bool = True,
+) -> Result:
+    """Internal nodal forces and stiffness of every element.
+
+    Args:
+        u_e: nodal displacements [m], shape (e, 8, 3).
+        geo: reference geometry.
+        prm: material constants.
+        alpha: algorithmic viscoelastic factor multiplying the isochoric stress and tangent.
+        s_hist: viscoelastic history stress added to the isochoric stress [Pa], (e, 8, 6).
+        tangent: also compute the element stiffness matrices.
+
+    Returns:
+        The kernel result.
+
+    Raises:
+        ElementFailure: an element has det F <= 0 or a non-finite value.
+    """
+    ne = len(u_e)
+    f = deformation_gradient(u_e, geo).reshape(-1, 3, 3)
+    det = material.det3(f)
+    if not np.all(det > 0.0):
+        bad = int(np.flatnonzero(~(det > 0.0))[0] // 8)
+        raise ElementFailure(bad, f"det F = {det[8 * bad : 8 * bad + 8].min():.3e} <= 0")
+    c = material.right_cauchy_green(f)
+    s_iso, d = material.isochoric_mooney_rivlin(c, _per_gp(prm.c10), _per_gp(prm.c01))
+    s = alpha * s_iso
+    d *= alpha
+    if s_hist is not None:
+        s = s + s_hist.reshape(-1, 6)
+    s_f, d_f, lam = material.fibre_tension(c, _per_gp(prm.fibre_dir), _per_gp(prm.fibre_k))
+    s = s + s_f
+    d += d_f
+    j, dj, d2j = material.volume_derivatives(c)
+    w = geo.wdet.reshape(-1)
+    jbar = (w * j).reshape(ne, 8).sum(axis=1) / geo.volume
+    du = prm.kappa * (jbar - 1.0) - prm.p0
+    dup = _per_gp(du)
+    g = geo.grad.reshape(-1, 8, 3)
+    b0 = strain_displacement(f, g)
+    s_tot = s + dup[:, None] * dj
+    fe = _integrate(b0, s_tot * w[:, None], ne)
+    ke = None
+    if tangent:
+        d += dup[:, None, None] * d2j
+        ke = _stiffness(d * w[:, None, None], b0, material.tensor(s_tot) * w[:, None, None], g)
+        gv = _integrate(b0, dj * w[:, None], ne)
+        ke += (prm.kappa / geo.volume)[:, None, None] * gv[:, :, None] * gv[:, None, :]
+    if not np.all(np.isfinite(fe)):
+        bad = int(np.flatnonzero(~np.isfinite(fe).all(axis=1))[0])
+        raise ElementFailure(bad, "non-finite internal force")
+    r = lambda x: x.reshape(ne, 8, *x.shape[1:])  # noqa: E731
+    return Result(fe, ke, r(f), r(s), r(s_iso), du, r(lam), jbar)
+
+
+def _integrate(b0: np.ndarray, sw: np.ndarray, ne: int) -> np.ndarray:
+    """Sum over the Gauss points of B0^T s, shape (e, 24)."""
+    return (sw.reshape(ne, 1, 48) @ b0.reshape(ne, 48, 24))[:, 0]
+
+
+def _stiffness(dw: np.ndarray, b0: np.ndarray, sw: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """Material + geometric stiffness sum_g (B0^T D B0 + G S G^T x I3) w, shape (e, 24, 24).
+
+    The 8 Gauss points of an element are stacked so the material part is one (48 x 24) product.
+    """
+    p = len(dw)
+    ne = p // 8
+    db = (dw @ b0).reshape(ne, 48, 24)
+    k = b0.reshape(ne, 48, 24).transpose(0, 2, 1) @ db
+    geo = (g @ sw @ g.transpose(0, 2, 1)).reshape(ne, 8, 8, 8).sum(axis=1)
+    k = k.reshape(ne, 8, 3, 8, 3)
+    for i in range(3):
+        k[:, :, i, :, i] += geo
+    return k.reshape(ne, 24, 24)

@@ -1,0 +1,216 @@
+"""Disc levels and material constants from the data tables, converted to SI once."""
+
+import csv
+import dataclasses
+import tomllib
+from importlib import resources
+
+import numpy as np
+
+from spine_mj.errors import InputError
+from spine_mj.fe import disc, element, mesh, params, viscoelastic
+from spine_mj.units import DEG, KPA, MM, MPA
+
+LEVELS_FILE = "fe_disc_levels.csv"
+MATERIALS_FILE = "fe_materials.toml"
+
+
+@dataclasses.dataclass(frozen=True)
+class Level:
+    """Geometry of one disc level (SI)."""
+
+    name: str
+    width: float
+    depth: float
+    anterior_height: float
+    posterior_height: float
+    nucleus_area_ratio: float
+
+    @property
+    def lumbar(self) -> bool:
+        """True for an L level."""
+        return self.name.startswith("L")
+
+
+def _data(name: str):
+    return resources.files("spine_mj.data").joinpath(name)
+
+
+def levels() -> dict[str, Level]:
+    """Every level of fe_disc_levels.csv."""
+    out = {}
+    with _data(LEVELS_FILE).open() as fh:
+        for i, row in enumerate(csv.DictReader(fh), start=2):
+            try:
+                out[row["level"]] = Level(
+                    row["level"],
+                    float(row["width_mm"]) * MM,
+                    float(row["depth_mm"]) * MM,
+                    float(row["anterior_height_mm"]) * MM,
+                    float(row["posterior_height_mm"]) * MM,
+                    float(row["nucleus_area_ratio_1"]),
+                )
+            except (KeyError, ValueError) as exc:
+                raise InputError(f"{LEVELS_FILE} row {i}: bad or missing field ({exc})") from exc
+    return out
+
+
+def level(name: str) -> Level:
+    """One level by name, e.g. ``L4-L5``."""
+    table = levels()
+    if name not in table:
+        raise InputError(f"disc level {name!r}: expected one of {sorted(table)}")
+    return table[name]
+
+
+def materials() -> dict:
+    """The raw tables of fe_materials.toml (literature units)."""
+    with _data(MATERIALS_FILE).open("rb") as fh:
+        return tomllib.load(fh)
+
+
+def disc_params(m: mesh.Mesh, table: dict | None = None, *, prepressure: float = 0.0):
+    """Per-element constants of a disc mesh: nucleus, annulus + lamella fibres, endplates.
+
+    Args:
+        m: a mesh from :func:`spine_mj.fe.mesh.disc_mesh`.
+        table: material tables (default: fe_materials.toml).
+        prepressure: nucleus pre-pressure [Pa].
+
+    Returns:
+        element.Params.
+    """
+    t = materials() if table is None else table
+    ne = len(m.hexes)
+    an, nu_, fb, ep = t["annulus"], t["nucleus"], t["fibres"], t["endplate"]
+    a_c10, a_c01 = an["c10_MPa"] * MPA, an["c01_MPa"] * MPA
+    a_k = 2 * (a_c10 + a_c01) / (1 - 2 * an["poisson_1"])
+    n_c10, n_c01, n_k = nu_["c10_MPa"] * MPA, nu_["c01_MPa"] * MPA, nu_["bulk_modulus_MPa"] * MPA
+    params.check(a_c10, a_c01, a_k, "annulus")
+    params.check(n_c10, n_c01, n_k, "nucleus")
+    e_c10, e_c01, e_k = params.from_young(ep["young_MPa"] * MPA, ep["poisson_1"])
+    c10, c01, kappa = np.full(ne, a_c10), np.full(ne, a_c01), np.full(ne, a_k)
+    p0 = np.zeros(ne)
+    nuc, plate = m.element_sets["nucleus"], m.element_sets.get("endplate", np.zeros(0, int))
+    c10[nuc], c01[nuc], kappa[nuc], p0[nuc] = n_c10, n_c01, n_k, prepressure
+    c10[plate], c01[plate], kappa[plate] = e_c10, e_c01, e_k
+    frac, modulus, direction = _fibres(m, fb)
+    return element.Params(c10, c01, kappa, p0, frac, modulus, direction)
+
+
+def _fibres(m: mesh.Mesh, fb: dict):
+    """Rebar volume fraction, modulus and direction of every element (zero outside lamellae)."""
+    for key in ("outer_modulus_MPa", "volume_fraction_1", "spacing_mm"):
+        if not fb[key] > 0:
+            raise InputError(f"{MATERIALS_FILE} [fibres] {key} = {fb[key]!r}: expected > 0")
+    if not fb["volume_fraction_1"] < 1:
+        raise InputError(f"{MATERIALS_FILE} [fibres] volume_fraction_1: expected in (0, 1)")
+    if not 0 < fb["inner_to_outer_ratio_1"] <= 1:
+        raise InputError(f"{MATERIALS_FILE} [fibres] inner_to_outer_ratio_1: expected in (0, 1]")
+    ne = len(m.hexes)
+    frac, modulus = np.zeros(ne), np.zeros(ne)
+    direction = m.circumferential.copy()
+    lam = sorted((k for k in m.element_sets if k.startswith("lamella_")), key=lambda s: int(s[8:]))
+    n = len(lam)
+    for k, name in enumerate(lam):
+        e = m.element_sets[name]
+        s = k / max(n - 1, 1)  # 0 innermost, 1 outermost
+        ratio = fb["inner_to_outer_ratio_1"] + (1 - fb["inner_to_outer_ratio_1"]) * s
+        modulus[e] = ratio * fb["outer_modulus_MPa"] * MPA
+        beta = (fb["inner_angle_deg"] + (fb["outer_angle_deg"] - fb["inner_angle_deg"]) * s) * DEG
+        frac[e] = fb["volume_fraction_1"]
+        sign = 1.0 if k % 2 == 0 else -1.0
+        direction[e] = np.cos(beta) * m.circumferential[e] + sign * np.sin(beta) * np.eye(3)[2]
+    return frac, modulus, direction
+
+
+def prony(table: dict | None = None) -> viscoelastic.Prony:
+    """The Prony series of fe_materials.toml [viscoelastic]."""
+    v = (materials() if table is None else table)["viscoelastic"]
+    return viscoelastic.Prony(np.asarray(v["ratio_1"], float), np.asarray(v["tau_s"], float))
+
+
+def build(
+    name: str,
+    *,
+    refinement: int = 1,
+    n_layers: int = 8,
+    endplate: bool = False,
+    prepressure: float = 0.0,
+    viscous: bool = True,
+    shape: str = "kidney",
+    backend: str = "superlu",
+) -> disc.Disc:
+    """A ready FE disc of a named level (mesh, materials, Prony series).
+
+    Args:
+        name: ``C5-C6``, ``C6-C7``, ``L3-L4`` or ``L4-L5``.
+        refinement: in-plane mesh refinement 1, 2, ...
+        n_layers: element layers in height.
+        endplate: add the 0.5 mm endplate layers.
+        prepressure: nucleus pre-pressure [Pa].
+        viscous: use the Prony series (otherwise purely hyperelastic).
+        shape: ``kidney`` or ``ellipse``.
+        backend: sparse factorisation backend.
+    """
+    lv = level(name)
+    t = materials()
+    thick = t["endplate"]["thickness_mm"] * MM if endplate else 0.0
+    m = mesh.disc_mesh(
+        lv.width,
+        lv.depth,
+        lv.anterior_height,
+        lv.posterior_height,
+        nucleus_area_ratio=lv.nucleus_area_ratio,
+        n_layers=n_layers,
+        refinement=refinement,
+        shape=shape,
+        endplate_thickness=thick,
+    )
+    prm = disc_params(m, t)
+    d = disc.Disc(m, prm, prony=prony(t) if viscous else viscoelastic.NONE, backend=backend)
+    return pressurize(d, prepressure) if prepressure else d
+
+
+def pressurize(d: disc.Disc, target: float, *, rtol: float = 1e-3, max_iter: int = 8) -> disc.Disc:
+    """Inflate the nucleus until its mean pressure with both endplates at rest is ``target``.
+
+    The nucleus is nearly incompressible, so an initial pressure p0 in its volumetric energy
+    mostly relaxes by a tiny expansion; p0 is therefore raised (secant iteration, the response is
+    almost linear) until the equilibrium pressure is the target [Pa]. The rest state is committed
+    (quasi-statically), so later solves start from the pressurised disc.
+    """
+    nuc = d.mesh.element_sets["nucleus"]
+    p0, p_prev, f_prev = float(target), 0.0, 0.0
+    for _ in range(max_iter):
+        p0_arr = d.params.p0.copy()
+        p0_arr[nuc] = p0
+        d.params = dataclasses.replace(d.params, p0=p0_arr)
+        sol = d.solve_motion(np.zeros(6), tangent=False)
+        f = d.nucleus_pressure(sol)
+        if abs(f - target) <= rtol * abs(target):
+            d.commit(sol)
+            return d
+        slope = (f - f_prev) / (p0 - p_prev)
+        p_prev, f_prev = p0, f
+        p0 = p0 + (target - f) / slope
+    raise InputError(f"nucleus pre-pressure {target!r} Pa could not be reached (p0 = {p0!r} Pa)")
+
+
+def cylinder(
+    radius: float,
+    height: float,
+    *,
+    refinement: int = 1,
+    n_layers: int = 8,
+    backend: str = "superlu",
+) -> disc.Disc:
+    """The co-simulation test cylinder (fe_materials.toml [cylinder]: E 31,831 MPa, nu 0)."""
+    c = materials()["cylinder"]
+    m = mesh.cylinder_mesh(radius, height, refinement=refinement, n_layers=n_layers)
+    prm = params.uniform(m, *params.from_young(c["young_MPa"] * MPA, c["poisson_1"]))
+    return disc.Disc(m, prm, backend=backend)
+
+
+LUMBAR_PREPRESSURE = 70.0 * KPA
+"""Nucleus pre-pressure of the seed's lumbar compression case [Pa] (fe_materials.toml)."""

@@ -1,0 +1,108 @@
+"""Newton-Raphson with backtracking line search on the free DOFs."""
+
+import dataclasses
+from collections.abc import Callable
+
+import numpy as np
+import scipy.sparse as sp
+
+from spine_mj.errors import NumericalError
+from spine_mj.fe import linsolve
+from spine_mj.fe.element import ElementFailure
+
+
+class SolverError(NumericalError):
+    """Newton failure with where and when: load step, element (or -1) and last residual [N]."""
+
+    def __init__(self, message: str, *, load_step: str, element: int, residual: float):
+        super().__init__(
+            f"{message} (load step {load_step}, element {element}, last residual {residual:.3e} N)"
+        )
+        self.load_step = load_step
+        self.element = element
+        self.residual = residual
+
+
+@dataclasses.dataclass(frozen=True)
+class Tolerances:
+    """Convergence: |r_f| <= force_rtol max(|reaction|, force_floor) and |du|_inf <= disp_atol."""
+
+    force_rtol: float = 1e-6
+    force_floor: float = 1e-3
+    disp_atol: float = 1e-10
+    max_iter: int = 25
+
+
+Evaluate = Callable[[np.ndarray, bool], tuple[np.ndarray, np.ndarray, sp.csr_matrix | None, object]]
+"""u_free -> (r_free, r_prescribed, K_ff or None, kernel data)."""
+
+
+def solve(
+    evaluate: Evaluate,
+    u0: np.ndarray,
+    tol: Tolerances,
+    *,
+    backend: str = "superlu",
+    load_step: str = "1/1",
+) -> tuple[np.ndarray, tuple, int]:
+    """Solve r_free(u) = 0 from u0.
+
+    Returns:
+        (u, last evaluation (r_f, r_u, K_ff, data) at u, number of Newton iterations).
+
+    Raises:
+        SolverError: no convergence, inverted element or NaN.
+    """
+    try:
+        ev = evaluate(u0, True)
+    except ElementFailure as exc:
+        raise SolverError(
+            "initial state invalid", load_step=load_step, element=exc.element, residual=np.nan
+        ) from exc
+    u = u0
+    du = np.full(1, np.inf)
+    norm = np.linalg.norm(ev[0])
+    for it in range(1, tol.max_iter + 1):
+        limit = tol.force_rtol * max(np.linalg.norm(ev[1]), tol.force_floor)
+        if it > 1 and norm <= limit and np.abs(du).max() <= tol.disp_atol:
+            return u, ev, it - 1
+        if it == 1 and norm <= 0.01 * limit:
+            return u, ev, 0
+        du = -linsolve.factorize(ev[2], backend)(ev[0])
+        u, ev, norm, du = _line_search(evaluate, u, du, norm, load_step)
+        if not np.isfinite(norm):
+            raise SolverError("non-finite residual", load_step=load_step, element=-1, residual=norm)
+    raise SolverError(
+        f"Newton did not converge in {tol.max_iter} iterations",
+        load_step=load_step,
+        element=-1,
+        residual=norm,
+    )
+
+
+def _line_search(evaluate: Evaluate, u, du, norm, load_step):
+    """Backtrack s = 1, 1/2, ... until the residual norm decreases (or keep the best try)."""
+    best = None
+    failure = None
+    s = 1.0
+    for _ in range(8):
+        try:
+            ev = evaluate(u + s * du, True)
+        except ElementFailure as exc:
+            failure = exc
+            s *= 0.5
+            continue
+        trial = np.linalg.norm(ev[0])
+        if best is None or trial < best[2]:
+            best = (u + s * du, ev, trial, s * du)
+        if trial <= (1.0 - 1e-4 * s) * norm:
+            break
+        s *= 0.5
+    if best is None:
+        raise SolverError(
+            "every line-search trial inverted an element",
+            load_step=load_step,
+            element=failure.element,
+            residual=norm,
+        ) from failure
+    return best

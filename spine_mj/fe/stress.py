@@ -1,0 +1,94 @@
+"""Stress outputs: Cauchy stress per element, von Mises, principal, fibre stress, pressure."""
+
+import dataclasses
+
+import numpy as np
+
+from spine_mj.fe import material
+from spine_mj.fe.element import Params, Result
+from spine_mj.fe.mesh import Mesh
+
+
+@dataclasses.dataclass(frozen=True)
+class ElementStress:
+    """Element averages over the Gauss points (SI, Pa).
+
+    Attributes:
+        cauchy: Cauchy stress, shape (e, 3, 3).
+        von_mises: von Mises equivalent stress, shape (e,).
+        principal: principal stresses, descending, shape (e, 3).
+        pressure: hydrostatic pressure -tr(sigma)/3, shape (e,).
+        fibre_stress: rebar stress E_f (lambda - 1) in tension (0 if slack or no fibre), (e,).
+        fibre_stretch: mean fibre stretch, shape (e,).
+    """
+
+    cauchy: np.ndarray
+    von_mises: np.ndarray
+    principal: np.ndarray
+    pressure: np.ndarray
+    fibre_stress: np.ndarray
+    fibre_stretch: np.ndarray
+
+
+def cauchy(fields: Result) -> np.ndarray:
+    """Cauchy stress at every Gauss point, sigma = F S F^T / J + U'(Jbar) I, (e, 8, 3, 3)."""
+    f = fields.F.reshape(-1, 3, 3)
+    s = material.tensor(fields.S.reshape(-1, 6))
+    j = material.det3(f)
+    sig = f @ s @ f.transpose(0, 2, 1) / j[:, None, None]
+    sig = sig.reshape(fields.F.shape)
+    return sig + fields.pressure_term[:, None, None, None] * np.eye(3)
+
+
+def von_mises(sig: np.ndarray) -> np.ndarray:
+    """Equivalent (von Mises) stress of (..., 3, 3) Cauchy tensors."""
+    dev = sig - np.trace(sig, axis1=-2, axis2=-1)[..., None, None] * np.eye(3) / 3
+    return np.sqrt(1.5 * np.einsum("...ij,...ij->...", dev, dev))
+
+
+def element_stress(fields: Result, prm: Params) -> ElementStress:
+    """Element stress summary of a solution's kernel fields."""
+    sig = cauchy(fields).mean(axis=1)
+    lam = fields.stretch
+    fibre = np.where(lam > 1, prm.fibre_modulus[:, None] * (lam - 1), 0.0).mean(axis=1)
+    fibre = np.where(prm.fibre_fraction > 0, fibre, 0.0)
+    return ElementStress(
+        sig,
+        von_mises(sig),
+        np.linalg.eigvalsh(sig)[:, ::-1],
+        -np.trace(sig, axis1=1, axis2=2) / 3,
+        fibre,
+        lam.mean(axis=1),
+    )
+
+
+def nucleus_pressure(st: ElementStress, mesh: Mesh, volumes: np.ndarray) -> float:
+    """Volume-weighted mean pressure of the nucleus elements [Pa] (nan without a nucleus)."""
+    e = mesh.element_sets.get("nucleus", np.zeros(0, int))
+    if len(e) == 0:
+        return float("nan")
+    return float(np.sum(st.pressure[e] * volumes[e]) / np.sum(volumes[e]))
+
+
+def nodal_average(mesh: Mesh, values: np.ndarray) -> np.ndarray:
+    """Average of element values (e,) over the elements around every node, shape (n,)."""
+    n = len(mesh.nodes)
+    total = np.bincount(mesh.hexes.ravel(), np.repeat(values, 8), minlength=n)
+    return total / np.bincount(mesh.hexes.ravel(), minlength=n)
+
+
+def vertex_colours(
+    mesh: Mesh, values: np.ndarray, vmin: float | None = None, vmax: float | None = None
+) -> np.ndarray:
+    """RGB colours (n, 3) uint8 of element values (e,) averaged to nodes, blue -> red."""
+    v = nodal_average(mesh, values)
+    lo = float(v.min()) if vmin is None else vmin
+    hi = float(v.max()) if vmax is None else vmax
+    t = np.clip((v - lo) / max(hi - lo, 1e-300), 0.0, 1.0)
+    stops = np.array([[59, 76, 192], [221, 221, 221], [180, 4, 38]], dtype=float)
+    rgb = np.where(
+        (t < 0.5)[:, None],
+        stops[0] + (stops[1] - stops[0]) * (2 * t)[:, None],
+        stops[1] + (stops[2] - stops[1]) * (2 * t - 1)[:, None],
+    )
+    return np.round(rgb).astype(np.uint8)

@@ -1,0 +1,89 @@
+import argparse
+import json
+
+import meshio
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.fe import command
+
+
+def _parse(argv):
+    parser = argparse.ArgumentParser()
+    command.register(parser.add_subparsers(dest="cmd"))
+    return parser.parse_args(argv)
+
+
+def test_prescribed_rotation_prints_json(capsys, tmp_path):
+    vtu = tmp_path / "disc.vtu"
+    args = _parse(
+        [
+            "disc",
+            "--level",
+            "C5-C6",
+            "--rotate",
+            "flexion=2",
+            "--layers",
+            "4",
+            "--vtu",
+            str(vtu),
+            "--json",
+        ]
+    )
+    assert args.func(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["rotation_deg"] == pytest.approx([0, 2, 0])
+    assert out["moment_Nm"][1] < 0  # the disc resists flexion
+    assert out["peak_von_mises_MPa"] > 0
+    assert out["newton_iterations"] >= 2
+    for key in ("force_N", "translation_mm", "nucleus_pressure_MPa", "wall_time_s"):
+        assert key in out
+    mesh = meshio.read(vtu)
+    assert mesh.point_data["displacement_m"].shape == (len(mesh.points), 3)
+    assert "von_mises_Pa" in mesh.cell_data
+
+
+def test_load_control_with_preload(capsys):
+    args = _parse(
+        [
+            "disc",
+            "--level",
+            "C5-C6",
+            "--load",
+            "axial-rotation=0.2",
+            "--preload",
+            "20",
+            "--layers",
+            "4",
+            "--json",
+        ]
+    )
+    assert command.run(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["moment_Nm"][2] == pytest.approx(-0.2, rel=1e-5)
+    assert out["force_N"][2] == pytest.approx(20.0, rel=1e-5)
+    assert out["rotation_deg"][2] > 0
+    assert out["translation_mm"][2] < 0
+
+
+@pytest.mark.parametrize(
+    ("argv", "match"),
+    [
+        (["--rotate", "twist=3"], "MODE"),
+        (["--rotate", "compression=0.1"], "rotational"),
+        (["--translate", "flexion=1"], "translational"),
+        (["--load", "flexion=abc"], "not a number"),
+        (["--level", "L9-L10", "--rotate", "flexion=1"], "L9-L10"),
+        (["--rotate", "flexion=1", "--preload", "-5"], "preload"),
+    ],
+)
+def test_bad_input_raises_input_error(argv, match):
+    with pytest.raises(InputError, match=match):
+        command.run(_parse(["disc", "--layers", "2", *argv]))
+
+
+def test_modes_follow_the_frame_convention():
+    assert command.MODES["flexion"] == (4, 1.0)
+    assert command.MODES["compression"] == (2, -1.0)
+    assert np.all([i in range(6) for i, _ in command.MODES.values()])

@@ -1,0 +1,179 @@
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError, NumericalError
+from spine_mj.fe import disc, hex8, levels, mesh, params, rigid, viscoelastic
+from spine_mj.units import DEG, MPA
+
+E_CYL = 31831 * MPA  # co-simulation test cylinder of the seed paper, nu = 0
+R, L = 5e-3, 40e-3
+
+
+def _section(m, n_layers):
+    """Area and second moment about y of the (polygonal) mesh section, from the first layer."""
+    lay = m.hexes[: len(m.hexes) // n_layers]
+    wdet = hex8.reference_gradients(m.nodes, lay)[1]
+    xg = np.einsum("ga,eai->egi", hex8.shape(hex8.GAUSS), m.nodes[lay])
+    dz = m.height / n_layers
+    return wdet.sum() / dz, (wdet * xg[..., 0] ** 2).sum() / dz
+
+
+def _cylinder(nu=0.0, n_layers=8, refinement=1, prony=viscoelastic.NONE):
+    m = mesh.cylinder_mesh(R, L, refinement=refinement, n_layers=n_layers)
+    return disc.Disc(m, params.uniform(m, *params.from_young(E_CYL, nu)), prony=prony)
+
+
+def test_uniaxial_column_matches_EA_d_over_h():
+    d = levels.cylinder(R, L)
+    assert d.params.c10[0] == pytest.approx(E_CYL / 4)
+    area, _ = _section(d.mesh, 8)
+    delta = 1e-6 * L
+    sol = d.solve_motion(np.array([0, 0, -delta, 0, 0, 0]))
+    assert sol.wrench[2] == pytest.approx(E_CYL * area * delta / L, rel=1e-5)
+    assert np.abs(sol.wrench[[0, 1, 3, 4, 5]]).max() < 1e-6 * sol.wrench[2]
+    assert sol.tangent[2, 2] == pytest.approx(-E_CYL * area / L, rel=1e-5)
+
+
+def test_cantilever_bending_converges_to_beam_theory():
+    errors = []
+    for n_layers in (8, 16):
+        d = _cylinder(n_layers=n_layers)
+        _, inertia = _section(d.mesh, n_layers)
+        sol = d.solve_load(np.array([0, 0, 0, 0, 2.0, 0]))
+        errors.append(abs(sol.q[4] / (2.0 * L / (E_CYL * inertia)) - 1))
+        assert sol.wrench[4] == pytest.approx(-2.0, rel=1e-6)
+    assert errors[1] < 0.04
+    assert errors[1] < 0.3 * errors[0]
+
+
+def test_nearly_incompressible_bending_does_not_lock():
+    d = _cylinder(nu=0.4999, n_layers=16)
+    _, inertia = _section(d.mesh, 16)
+    sol = d.solve_load(np.array([0, 0, 0, 0, 2.0, 0]))
+    ratio = sol.q[4] / (2.0 * L / (E_CYL * inertia))
+    # bonded rigid ends stiffen an incompressible beam slightly; a locking element gives << 0.5
+    assert 0.9 < ratio < 1.0
+
+
+def test_tangent_matches_finite_differences_of_the_wrench():
+    d = levels.build("C5-C6", viscous=False, n_layers=4)
+    q = np.array([0.05e-3, -0.03e-3, -0.08e-3, 1.0 * DEG, 2.0 * DEG, -1.5 * DEG])
+    sol = d.solve_motion(q)
+    d.commit(sol)  # warm start of the perturbed solves
+    h = np.array([1e-8, 1e-8, 1e-8, 1e-6, 1e-6, 1e-6])
+    fd = np.zeros((6, 6))
+    for j in range(6):
+        dq = np.zeros(6)
+        dq[j] = h[j]
+        fd[:, j] = (
+            d.solve_motion(q + dq, tangent=False).wrench
+            - d.solve_motion(q - dq, tangent=False).wrench
+        ) / (2 * h[j])
+    scale = np.abs(sol.tangent).max(axis=0)
+    assert np.abs(sol.tangent - fd).max(axis=0) == pytest.approx(0, abs=1e-5 * scale.max())
+    assert np.all(np.abs(sol.tangent - fd) <= 1e-4 * scale[None, :] + 1e-6 * scale.max())
+
+
+def test_wrench_is_force_and_moment_about_the_moved_slave_point():
+    d = _cylinder()
+    q = np.array([0.0, 0.0, -1e-6 * L, 0.0, 0.0, 0.0])
+    q[3:] = rigid.rotation_vector(rigid.rotation(np.array([0, 0, 0.3])))  # twist
+    sol = d.solve_motion(q)
+    # torsion of a nu = 0 cylinder: moment about z resists the twist, force balance on z axis
+    assert sol.wrench[5] < 0
+    assert abs(sol.wrench[3]) < 1e-6 * abs(sol.wrench[5])
+
+
+def test_rigid_rotation_of_the_upper_endplate_about_slave_point_is_not_rigid():
+    # the lower endplate is fixed, so rotating the slave point deforms the disc: non-zero moment
+    d = levels.build("C5-C6", viscous=False)
+    sol = d.solve_motion(np.array([0, 0, 0, 0, 3 * DEG, 0]))
+    assert sol.wrench[4] < 0  # the disc resists flexion
+    assert sol.newton_iterations >= 2
+
+
+def test_repeated_solves_without_commit_do_not_change_history():
+    prony = viscoelastic.Prony(np.array([0.5]), np.array([0.05]))
+    d = _cylinder(prony=prony)
+    q = np.array([0, 0, 0, 0, 0, 1e-4])
+    a = d.solve_motion(q, dt=1e-2)
+    b = d.solve_motion(q, dt=1e-2)
+    assert np.array_equal(a.wrench, b.wrench)
+    assert np.all(d.state.history == 0)
+    d.commit(a)
+    assert np.any(d.state.history != 0)
+    assert np.array_equal(d.state.u, a.u)
+
+
+def test_prony_relaxation_of_a_twisted_cylinder_matches_closed_form():
+    r, tau, dt = 0.5, 0.05, 0.01
+    d = _cylinder(prony=viscoelastic.Prony(np.array([r]), np.array([tau])))
+    q = np.array([0, 0, 0, 0, 0, 1e-5])
+    elastic = d.solve_motion(q).wrench[5]  # dt None: long-term response
+    gamma = tau / dt * (1 - np.exp(-dt / tau))
+    sol = d.solve_motion(q, dt=dt)
+    assert sol.wrench[5] == pytest.approx(elastic * (1 + r * gamma), rel=1e-6)
+    d.commit(sol)
+    for k in range(1, 4):
+        sol = d.solve_motion(q, dt=dt)
+        d.commit(sol)
+        expected = elastic * (1 + r * gamma * np.exp(-k * dt / tau))
+        assert sol.wrench[5] == pytest.approx(expected, rel=1e-6)
+
+
+def test_failures_are_typed_and_say_where_and_when():
+    m = levels.build("C5-C6", viscous=False, n_layers=4)
+    d = disc.Disc(m.mesh, m.params, tol=disc.Tolerances(max_substeps=2))
+    with pytest.raises(NumericalError) as err:
+        d.solve_motion(np.array([0, 0, -1.2 * d.mesh.height, 0, 0, 0]), tangent=False)
+    assert "load step" in str(err.value) and "element" in str(err.value)
+    with pytest.raises(InputError, match="q"):
+        d.solve_motion(np.zeros(5))
+    with pytest.raises(InputError, match="dt"):
+        d.solve_motion(np.zeros(6), dt=-1.0)
+
+
+def test_peak_stress_converges_towards_beam_theory_under_refinement():
+    errors = []
+    for refinement in (1, 2):
+        d = _cylinder(n_layers=8, refinement=refinement)
+        _, inertia = _section(d.mesh, 8)
+        sol = d.solve_load(np.array([0, 0, 0, 0, 2.0, 0]))
+        peak = d.element_stress(sol).von_mises.max()  # element average: below the surface value
+        errors.append(abs(peak / (2.0 * R / inertia) - 1))
+    assert errors[1] < 0.7 * errors[0]
+
+
+def test_endplate_layers_stiffen_compression_and_nucleus_pressure_is_positive():
+    soft = levels.build("C5-C6", viscous=False, n_layers=4)
+    hard = levels.build("C5-C6", viscous=False, n_layers=4, endplate=True)
+    q = np.array([0, 0, -0.02e-3, 0, 0, 0])
+    a, b = soft.solve_motion(q), hard.solve_motion(q)
+    assert b.wrench[2] > a.wrench[2] > 0
+    assert soft.nucleus_pressure(a) > 0
+    st = soft.element_stress(a)
+    assert st.principal.shape == (len(soft.mesh.hexes), 3)
+    assert np.all(st.principal[:, 0] >= st.principal[:, 2])
+
+
+def test_prepressure_loads_the_endplates_at_rest():
+    d = levels.build("C5-C6", viscous=False, n_layers=4, prepressure=70e3)
+    sol = d.solve_motion(np.zeros(6))
+    assert d.nucleus_pressure(sol) == pytest.approx(70e3, rel=2e-3)
+    assert np.array_equal(d.state.u, sol.u)  # the inflated rest state is committed
+    # the pressurised nucleus pushes the upper endplate up, the stretched annulus pulls it back
+    nucleus_area = 0.38 * np.pi / 4 * 18.95e-3 * 16.05e-3
+    assert 0 < sol.wrench[2] < 70e3 * nucleus_area
+
+
+def test_commit_reuses_the_converged_factorisation_as_predictor():
+    d = levels.build("C5-C6", viscous=False, n_layers=4)
+    q = np.array([0, 0, -0.02e-3, 0, 2 * DEG, 0])
+    d.commit(d.solve_motion(q))
+    step = q + np.array([0, 0, 0, 0, 0.05 * DEG, 0])
+    warm = d.solve_motion(step)
+    fresh = levels.build("C5-C6", viscous=False, n_layers=4).solve_motion(step)
+    assert np.allclose(warm.wrench, fresh.wrench, rtol=1e-6, atol=1e-9)
+    assert warm.newton_iterations <= 2 < fresh.newton_iterations
+    d.state = d.initial_state()  # assigning the state drops the cached predictor
+    assert d._predictor is None

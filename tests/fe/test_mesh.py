@@ -1,0 +1,109 @@
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.fe import contour, hex8, levels, mesh
+
+
+@pytest.mark.parametrize("shape", ["kidney", "ellipse"])
+def test_disc_mesh_sets_area_ratio_and_wedge(shape):
+    m = mesh.disc_mesh(50e-3, 35e-3, 15e-3, 10e-3, nucleus_area_ratio=0.3, shape=shape)
+    vol = hex8.element_volumes(m.nodes, m.hexes)
+    nuc = vol[m.element_sets["nucleus"]].sum() / vol.sum()
+    # volume ratio = area ratio for a wedge whose height is linear in x about the centre
+    assert nuc == pytest.approx(0.3, abs=0.02)
+    lam = [m.element_sets[f"lamella_{k}"] for k in range(8)]
+    assert sum(len(x) for x in lam) == len(m.element_sets["annulus"])
+    assert len(m.element_sets["nucleus"]) + len(m.element_sets["annulus"]) == len(m.hexes)
+    top = m.nodes[m.node_sets["upper_endplate"]]
+    assert np.allclose(top[:, 2], 12.5e-3 + 5e-3 * top[:, 0] / 35e-3)
+    assert np.allclose(m.nodes[m.node_sets["lower_endplate"], 2], 0)
+    assert m.height == pytest.approx(12.5e-3)
+    area = contour.area(contour.radius_function(50e-3, 35e-3, shape=shape))
+    assert vol.sum() / 12.5e-3 == pytest.approx(area, rel=0.05)  # 16-gon section
+    assert len(np.unique(m.hexes[:, :4])) == len(m.nodes) * 8 // 9
+
+
+def test_kidney_has_posterior_concavity_and_symmetry():
+    r = contour.radius_function(50e-3, 35e-3, concavity=0.12)
+    e = contour.radius_function(50e-3, 35e-3, shape="ellipse")
+    assert r(np.array([np.pi]))[0] == pytest.approx(0.88 * e(np.array([np.pi]))[0])
+    assert r(np.array([0.0]))[0] == pytest.approx(17.5e-3, rel=1e-3)
+    phi = np.linspace(0, np.pi, 7)
+    assert np.allclose(r(phi), r(-phi))
+
+
+def test_refinement_and_endplate_layers():
+    a = mesh.disc_mesh(20e-3, 16e-3, 4e-3, 3e-3, nucleus_area_ratio=0.4, refinement=1)
+    b = mesh.disc_mesh(20e-3, 16e-3, 4e-3, 3e-3, nucleus_area_ratio=0.4, refinement=2)
+    assert len(b.hexes) > 1.4 * len(a.hexes)
+    c = mesh.disc_mesh(20e-3, 16e-3, 4e-3, 3e-3, nucleus_area_ratio=0.4, endplate_thickness=0.5e-3)
+    assert len(c.hexes) == len(a.hexes) * 10 // 8
+    assert len(c.element_sets["endplate"]) == 2 * len(a.hexes) // 8
+
+
+def test_cylinder_and_block():
+    c = mesh.cylinder_mesh(5e-3, 20e-3, n_layers=4)
+    assert hex8.element_volumes(c.nodes, c.hexes).sum() == pytest.approx(
+        np.pi * 25e-6 * 20e-3, rel=0.03
+    )
+    b = mesh.block_mesh(1e-3, 2e-3, 3e-3, nx=2, ny=3, nz=4)
+    assert hex8.element_volumes(b.nodes, b.hexes).sum() == pytest.approx(6e-9)
+    assert len(b.node_sets["upper_endplate"]) == 12
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"width": -1.0}, "width"),
+        ({"depth": 0.0}, "depth"),
+        ({"anterior_height": np.nan}, "anterior_height"),
+        ({"nucleus_area_ratio": 1.0}, "nucleus_area_ratio"),
+        ({"nucleus_area_ratio": 0.0}, "nucleus_area_ratio"),
+        ({"refinement": 0}, "refinement"),
+        ({"shape": "heart"}, "shape"),
+    ],
+)
+def test_bad_mesh_input_names_the_parameter(kwargs, name):
+    args = dict(
+        width=20e-3,
+        depth=16e-3,
+        anterior_height=4e-3,
+        posterior_height=3e-3,
+        nucleus_area_ratio=0.4,
+    )
+    args.update(kwargs)
+    with pytest.raises(InputError, match=name):
+        mesh.disc_mesh(**args)
+
+
+def test_levels_table_and_unknown_level():
+    table = levels.levels()
+    assert set(table) == {"C5-C6", "C6-C7", "L3-L4", "L4-L5"}
+    assert table["L4-L5"].depth == pytest.approx(35.1e-3)
+    assert table["C6-C7"].nucleus_area_ratio == pytest.approx(0.582)
+    with pytest.raises(InputError, match="T12-L1"):
+        levels.level("T12-L1")
+
+
+def test_disc_params_fibres_and_bad_constants():
+    m = levels.build("L4-L5", viscous=False).mesh
+    prm = levels.disc_params(m)
+    inner = prm.fibre_modulus[m.element_sets["lamella_0"]]
+    outer = prm.fibre_modulus[m.element_sets["lamella_7"]]
+    assert np.allclose(inner / outer, 0.65)
+    assert np.all(prm.fibre_fraction[m.element_sets["nucleus"]] == 0)
+    z0 = prm.fibre_dir[m.element_sets["lamella_0"], 2]
+    z1 = prm.fibre_dir[m.element_sets["lamella_1"], 2]
+    assert np.all(z0 > 0) and np.all(z1 < 0)  # alternating +- theta
+    assert np.degrees(np.arcsin(-prm.fibre_dir[m.element_sets["lamella_7"], 2])) == pytest.approx(
+        24.0
+    )
+    table = levels.materials()
+    table["annulus"]["c01_MPa"] = -0.1
+    with pytest.raises(InputError, match="annulus: c01"):
+        levels.disc_params(m, table)
+    table = levels.materials()
+    table["nucleus"]["bulk_modulus_MPa"] = 0.0
+    with pytest.raises(InputError, match="nucleus: bulk"):
+        levels.disc_params(m, table)
