@@ -47,6 +47,10 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--no-ligaments", action="store_true", help="leave the ligaments out")
     p.add_argument("--no-contacts", action="store_true", help="leave the contacts out")
+    p.add_argument("--fe-disc", action="append", default=[], help="level with an FE disc (repeat)")
+    p.add_argument(
+        "--coupling", default="tangent", help="FE scheme: every-stage, regression, tangent"
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -101,6 +105,8 @@ def _load(args):
         preload_N=args.compression,
         ligaments=not args.no_ligaments,
         contacts=not args.no_contacts,
+        fe_discs=tuple(args.fe_disc),
+        coupling=args.coupling,
     )
 
 

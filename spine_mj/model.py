@@ -93,6 +93,8 @@ def load(
     preload_N: float = 0.0,
     ligaments: bool = True,
     contacts: bool = True,
+    fe_discs: tuple[str, ...] = (),
+    coupling: str = "tangent",
 ) -> SpineModel:
     """Loads a spine region from the committed MJCF and binds its force elements.
 
@@ -104,6 +106,9 @@ def load(
             MJCF carry no force.
         contacts: bind the facet, spinous-process and upper-cervical contacts (23 cervical, 15
             lumbar).
+        fe_discs: levels whose bushing is replaced by a co-simulated FE disc (``C5-C6``,
+            ``C6-C7``, ``L3-L4``, ``L4-L5``).
+        coupling: FE-call scheme of the FE discs: ``every-stage``, ``regression``, ``tangent``.
 
     Returns:
         The :class:`SpineModel`.
@@ -113,7 +118,11 @@ def load(
     anatomy = load_anatomy(region)
     spec = mujoco.MjSpec.from_file(str(model_path(region)))
     model = compile_spec(spec)
-    table = load_bushings(region).select([d.name for d in anatomy.discs])
+    unknown = [lv for lv in fe_discs if lv not in [d.name for d in anatomy.discs]]
+    if unknown:
+        raise InputError(f"fe-disc: {', '.join(unknown)} is not a level of the {region} model")
+    bushed = [d.name for d in anatomy.discs if d.name not in fe_discs]
+    table = load_bushings(region).select(bushed)
     if region == "lumbar":
         table = table.scaled(preload_factor(preload_N))
     elements: dict[str, ForceElement] = {"bushings": Bushings.bind(model, table)}
@@ -123,4 +132,8 @@ def load(
         elements["contacts"] = bind_contacts(
             model, region, impact_velocity_floor=CONTACT_IMPACT_FLOOR
         )
+    if fe_discs:
+        from spine_mj.coupling.spine_discs import bind_fe_discs
+
+        elements["fe_discs"] = bind_fe_discs(model, tuple(fe_discs), coupling=coupling)
     return SpineModel(region, anatomy, spec, model, elements)

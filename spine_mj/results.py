@@ -40,7 +40,24 @@ def summary(run: Run) -> dict:
             for i, lv in enumerate(run.levels)
         },
         "elements": {name: _peaks(run, name) for name in run.elements},
+        **({"fe_discs": _fe_summary(run)} if "fe_discs" in run.elements else {}),
     }
+
+
+def _fe_summary(run: Run) -> dict:
+    """Per FE disc: peak von Mises stress and nucleus pressure [MPa], FE solves and wall time."""
+    obs, names = run.elements["fe_discs"], run.element_names["fe_discs"]
+    out = {}
+    for i, level in enumerate(names):
+        vm = obs["von_mises_peak_Pa"][:, i]
+        out[level] = {
+            "peak_von_mises_MPa": float(vm.max() / 1e6),
+            "peak_von_mises_time_s": float(run.time_s[int(np.argmax(vm))]),
+            "nucleus_pressure_MPa_final": float(obs["nucleus_pressure_Pa"][-1, i] / 1e6),
+            "nucleus_pressure_MPa_peak": float(np.nanmax(obs["nucleus_pressure_Pa"][:, i]) / 1e6),
+            **run.element_stats["fe_discs"][level],
+        }
+    return out
 
 
 def _peaks(run: Run, element: str) -> dict:

@@ -29,12 +29,30 @@ class FeDiscs:
         stress: optional callable ``(scheme) -> dict`` of stress outputs of the last solve.
     """
 
-    def __init__(self, model: mujoco.MjModel, levels, schemes: list[Scheme], stress=None):
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        levels,
+        schemes: list[Scheme],
+        stress=None,
+        slave_offset: np.ndarray | None = None,
+    ):
+        """Binds the site pairs of ``levels``.
+
+        Args:
+            model: the compiled model.
+            levels: level names (sites ``<level>_sup`` / ``<level>_inf``).
+            schemes: one scheme per level.
+            stress: optional ``(scheme) -> dict`` of stress outputs to observe.
+            slave_offset: (N, 3) vector from the slave site to the FE's slave point P1, in the
+                slave frame [m] (zero when the FE disc height equals the site distance).
+        """
         self.names = tuple(levels)
         self.pairs = SitePairs.bind(model, self.names)
         self.schemes = list(schemes)
         self.stress = stress
         n = len(self.names)
+        self.slave_offset = np.zeros((n, 3)) if slave_offset is None else np.asarray(slave_offset)
         self.slave = self.pairs.sites.body[:n].copy()
         self.master = self.pairs.sites.body[n:].copy()
         self._bodies = np.concatenate([self.slave, self.master])
@@ -67,7 +85,9 @@ class FeDiscs:
             self._user = data.xfrc_applied.copy()
         w, pose = self.wrenches(data)
         force, torque = slave_wrench_world(pose, w)
-        point = np.concatenate([pose.point, pose.point])
+        slave_frame = pose.frame @ pose.rotation
+        p1 = pose.point + np.einsum("nij,nj->ni", slave_frame, self.slave_offset)
+        point = np.concatenate([p1, p1])
         rows = at_com(
             np.concatenate([force, -force]),
             np.concatenate([torque, -torque]),

@@ -58,6 +58,7 @@ class Run:
     elements: dict[str, dict[str, np.ndarray]]
     element_names: dict[str, tuple[str, ...]]
     element_paths: dict[str, tuple[np.ndarray, tuple[int, ...]]]
+    element_stats: dict[str, dict]
     timestep_s: float
     steps: int
     wall_s: float
@@ -129,6 +130,7 @@ class Recorder:
             }
             if self.rows
             else {},
+            element_stats={k: e.counters() for k, e in els.items() if hasattr(e, "counters")},
             timestep_s=self.spine.model.opt.timestep,
             steps=steps,
             wall_s=wall,

@@ -1,0 +1,53 @@
+"""FE discs in the spine: replace the bushings of chosen levels by co-simulated FE discs."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from spine_mj.coupling.fe_discs import FeDiscs
+from spine_mj.coupling.pairs import SitePairs
+from spine_mj.coupling.schemes import SCHEMES
+from spine_mj.errors import InputError
+from spine_mj.fe import levels as fe_levels
+from spine_mj.fe import stress as fe_stress
+
+
+def disc_stress(scheme) -> dict[str, float]:
+    """Peak von Mises stress and nucleus pressure [Pa] of a scheme's last FE solve."""
+    disc, sol = scheme.disc, scheme.solution
+    st = fe_stress.element_stress(sol.fields, disc.params)
+    return {
+        "von_mises_peak_Pa": float(st.von_mises.max()),
+        "nucleus_pressure_Pa": fe_stress.nucleus_pressure(st, disc.mesh, disc.geometry.volume),
+    }
+
+
+def bind_fe_discs(
+    model: mujoco.MjModel,
+    levels: tuple[str, ...],
+    *,
+    coupling: str = "tangent",
+    refinement: int = 1,
+    viscous: bool = True,
+) -> FeDiscs:
+    """FE discs (``spine_mj.fe.levels.build``) glued between the reference sites of ``levels``.
+
+    The FE disc keeps its validated geometry (``fe_disc_levels.csv``); where its height differs
+    from the distance of the MJCF reference sites, its slave point P1 is placed along the disc
+    axis from the master site (``slave_offset``), so the wrench acts where the FE says.
+    """
+    known = fe_levels.levels()
+    unknown = [lv for lv in levels if lv not in known]
+    if unknown:
+        raise InputError(
+            f"fe-disc: no FE disc for level(s) {', '.join(unknown)}; expected {', '.join(known)}"
+        )
+    if coupling not in SCHEMES:
+        raise InputError(f"coupling: expected one of {', '.join(SCHEMES)}, got {coupling!r}")
+    discs = [fe_levels.build(lv, refinement=refinement, viscous=viscous) for lv in levels]
+    pairs = SitePairs.bind(model, levels)
+    p1 = np.array([[0.0, 0.0, d.mesh.height] for d in discs])
+    offset = p1 - pairs.neutral_offset
+    schemes = [SCHEMES[coupling](d) for d in discs]
+    return FeDiscs(model, levels, schemes, stress=disc_stress, slave_offset=offset)

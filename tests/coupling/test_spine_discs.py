@@ -1,0 +1,34 @@
+import numpy as np
+import pytest
+
+from spine_mj.errors import InputError
+from spine_mj.model import load
+from spine_mj.protocols.loads import PureMoment
+from spine_mj.protocols.simulate import simulate
+from spine_mj.results import summary
+
+
+def test_fe_disc_replaces_the_bushing_of_its_level():
+    spine = load("lumbar", ligaments=False, contacts=False, fe_discs=("L4-L5",))
+    assert "L4-L5" not in spine.elements["bushings"].names
+    assert spine.elements["fe_discs"].names == ("L4-L5",)
+    run = simulate(spine, PureMoment("flexion", 4.0, ramp_s=0.005), 0.006, record_every_s=0.002)
+    assert np.all(np.isfinite(run.rotation_rad))
+    assert run.rotation_deg(1)[-1, 3] > 0  # the FE level flexes
+    fe = summary(run)["fe_discs"]["L4-L5"]
+    assert fe["fe_solves"] >= 2 and fe["fe_wall_s"] > 0
+    assert fe["peak_von_mises_MPa"] > 0
+    # the FE disc resists flexion: the moment on the superior body opposes the load
+    assert run.elements["fe_discs"]["moment_Nm"][-1, 0, 1] < 0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"fe_discs": ("C5-C6",)}, "not a level of the lumbar"),
+        ({"fe_discs": ("L1-L2",)}, "no FE disc"),
+    ],
+)
+def test_bad_fe_disc_levels(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        load("lumbar", **kwargs)
