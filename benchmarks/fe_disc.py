@@ -6,8 +6,9 @@ Prints, per mesh: DOFs, element kernel + CSR scatter (assembly) ms, factorisatio
 Newton iterations and wall time of one prescribed-motion solve (5 deg flexion from rest, and a
 0.1 deg increment from the committed state), time per Newton iteration vs one assembly +
 factorisation, the flexion moment and peak von Mises stress (mesh convergence), and
-when scikit-fem is installed, its assembly time on the same mesh (linear elasticity with the
-matrix's small-strain constants: a lower bound of scikit-fem's cost for the nonlinear material).
+when scikit-fem is installed, its assembly time on the same mesh and 2x2x2 Gauss rule: linear
+elasticity, and the compressible neo-Hookean tangent compared with our kernel on the same
+neo-Hookean material (the disc material adds Mooney-Rivlin, fibres and mean dilatation).
 """
 
 import argparse
@@ -29,22 +30,52 @@ def _best(fn, repeats):
 
 
 def _skfem_ms(d, repeats):
+    """scikit-fem assembly of the same mesh: linear elasticity and the neo-Hookean tangent."""
     try:
         import skfem
-        from skfem.models.elasticity import lame_parameters, linear_elasticity
+        from skfem.helpers import ddot, det, grad, inv, mul, transpose
+        from skfem.models.elasticity import linear_elasticity
     except ImportError:
         return None
     m = skfem.MeshHex(d.mesh.nodes.T.copy(), d.mesh.hexes[:, [0, 1, 3, 2, 4, 5, 7, 6]].T.copy())
-    c = d.params
-    mu = 2 * float(np.mean(c.c10 + c.c01))
-    young = 9 * float(np.mean(c.kappa)) * mu / (3 * float(np.mean(c.kappa)) + mu)
-    lam, mu = lame_parameters(young, young / (2 * mu) - 1)
+    mu, lam = 1.0e6, 4.0e6
+
+    @skfem.BilinearForm
+    def neo_hookean(u, v, w):
+        f = grad(w["disp"])
+        for i in range(3):
+            f[i, i] += 1.0
+        finv, j = inv(f), det(f)
+        fit = transpose(finv)
+        du, dv = grad(u), grad(v)
+        return (
+            mu * ddot(du, dv)
+            + (mu - lam * np.log(j)) * ddot(transpose(mul(du, finv)), mul(dv, finv))
+            + lam * ddot(fit, du) * ddot(fit, dv)
+        )
+
+    def basis():
+        # intorder 3 = the same 2x2x2 Gauss rule as ours (skfem's default uses 4x4x4)
+        b = skfem.Basis(m, skfem.ElementVector(skfem.ElementHex1()), intorder=3)
+        assert b.X.shape[1] == 8
+        return b
+
+    b = basis()
+    disp = b.interpolate(np.zeros(b.N))
+    linear = _best(lambda: linear_elasticity(lam, mu).assemble(basis()), repeats)[0]
+    nonlinear = _best(lambda: neo_hookean.assemble(basis(), disp=disp), repeats)[0]
+    return linear, nonlinear
+
+
+def _own_neo_hookean_ms(d, repeats):
+    """Our kernel + scatter with the neo-Hookean material (no fibres), for the same comparison."""
+    from spine_mj.fe import params
+
+    prm = params.uniform(d.mesh, 0.5e6, 0.0, 4.67e6)
+    ue = np.zeros((len(d.mesh.hexes), 8, 3))
 
     def run():
-        # intorder 3 = the same 2x2x2 Gauss rule as ours (skfem's default uses 4x4x4)
-        basis = skfem.Basis(m, skfem.ElementVector(skfem.ElementHex1()), intorder=3)
-        assert basis.X.shape[1] == 8
-        return linear_elasticity(lam, mu).assemble(basis)
+        return assemble.matrix(d.pattern, element.evaluate(ue, d.geometry, prm).tangent)
 
     return _best(run, repeats)[0]
 
@@ -82,6 +113,7 @@ def bench(level: str, refinement: int, repeats: int, backends: list[str]) -> dic
             "peak_von_mises_MPa": d.element_stress(sol).von_mises.max() / 1e6,
         }
     row["skfem_ms"] = _skfem_ms(d, repeats)
+    row["own_nh_ms"] = _own_neo_hookean_ms(d, repeats)
     return row
 
 
@@ -93,7 +125,9 @@ def main() -> None:
     args = p.parse_args()
     backends = [b for b in linsolve.available() if b != "superlu-colamd"]
     print(f"level {args.level}; backends {backends}; median of {args.repeats} repeats")
-    head = "| refinement | DOFs (free) | assembly ms | skfem ms (ratio) |"
+    head = (
+        "| refinement | DOFs (free) | assembly ms (disc / NH) | skfem ms linear / NH (NH ratio) |"
+    )
     for b in backends:
         head += f" {b} factor ms | Newton it (0->5 deg / +0.1 deg) | solve s |"
         head += " ms per it (/ asm+factor) | M_y N m | peak VM MPa |"
@@ -101,9 +135,12 @@ def main() -> None:
     print("|" + "---|" * (head.count("|") - 1))
     for r in args.refinements:
         row = bench(args.level, r, args.repeats, backends)
-        sk = row["skfem_ms"]
-        sk_txt = "n/a" if sk is None else f"{sk:.0f} ({sk / row['assembly_ms']:.1f}x)"
-        line = f"| {r} | {row['dofs']} ({row['free']}) | {row['assembly_ms']:.1f} | {sk_txt} |"
+        sk, own = row["skfem_ms"], row["own_nh_ms"]
+        sk_txt = "n/a" if sk is None else f"{sk[0]:.0f} / {sk[1]:.0f} ({sk[1] / own:.1f}x)"
+        line = (
+            f"| {r} | {row['dofs']} ({row['free']}) | {row['assembly_ms']:.1f} / {own:.1f} |"
+            f" {sk_txt} |"
+        )
         for b in backends:
             s = row[b]
             ratio = s["per_iteration_ms"] / (row["assembly_ms"] + row["factor_ms"][b])

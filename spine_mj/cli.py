@@ -78,6 +78,14 @@ def build_parser() -> argparse.ArgumentParser:
     cyl.add_argument("--coupling", default="tangent", help="every-stage, regression or tangent")
     cyl.add_argument("--json", action="store_true")
     cyl.set_defaults(run=_cylinder)
+    fsu = sub.add_parser("fsu", help="a functional spinal unit: rotation vs the seed's Table 5")
+    fsu.add_argument("--level", default="C5-C6", help="level, e.g. C5-C6 or L4-L5")
+    fsu.add_argument("--mode", default="flexion")
+    fsu.add_argument("--moment", type=_finite, default=1.6, help="moment magnitude [N m]")
+    fsu.add_argument("--fe-disc", action="store_true", help="co-simulated FE disc (slow)")
+    fsu.add_argument("--coupling", default="tangent")
+    fsu.add_argument("--json", action="store_true")
+    fsu.set_defaults(run=_fsu)
     view = sub.add_parser("view", help="open the rerun recording of a run folder")
     view.add_argument("folder", type=Path)
     view.set_defaults(run=_view)
@@ -225,6 +233,33 @@ def _cylinder(args) -> int:
         f"  error {result['error_percent']:.3f} % "
         f"(bushing {result['bushing_error_percent']:.3f} %), {result['fe_solves']} FE solves"
     )
+    return 0
+
+
+def _fsu(args) -> int:
+    from spine_mj.protocols.fsu import TABLE5, fsu_model
+    from spine_mj.protocols.rom import range_of_motion
+
+    spine = fsu_model(args.level, fe_disc=args.fe_disc, coupling=args.coupling)
+    rom = range_of_motion(spine, args.mode, args.moment, rate_tol_deg_s=0.2)
+    out = {
+        "level": args.level,
+        "mode": args.mode,
+        "moment_Nm": args.moment,
+        "disc": "fe" if args.fe_disc else "bushing",
+        "rotation_deg": rom.levels_deg[args.level],
+        "settled": rom.settled,
+    }
+    ref = TABLE5.get(args.level, {}).get(args.mode)
+    if ref is not None:
+        out["seed_model_deg"], out["experiment_deg"] = ref
+    if "fe_discs" in spine.elements:
+        out.update(spine.elements["fe_discs"].counters()[args.level])
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        for key, value in out.items():
+            print(f"{key:<16}{value}")
     return 0
 
 

@@ -30,6 +30,7 @@ def bind_fe_discs(
     coupling: str = "tangent",
     refinement: int = 1,
     viscous: bool = True,
+    check_every_s: float | None = None,
 ) -> FeDiscs:
     """FE discs (``spine_mj.fe.levels.build``) glued between the reference sites of ``levels``.
 
@@ -49,5 +50,10 @@ def bind_fe_discs(
     pairs = SitePairs.bind(model, levels)
     p1 = np.array([[0.0, 0.0, d.mesh.height] for d in discs])
     offset = p1 - pairs.neutral_offset
-    schemes = [SCHEMES[coupling](d) for d in discs]
+    options = (
+        {}
+        if check_every_s is None or coupling == "every-stage"
+        else {"check_every_s": check_every_s}
+    )
+    schemes = [SCHEMES[coupling](d, **options) for d in discs]
     return FeDiscs(model, levels, schemes, stress=disc_stress, slave_offset=offset)

@@ -45,7 +45,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--endplate", action="store_true", help="add the 0.5 mm endplate layers")
     p.add_argument("--vtu", metavar="PATH", help="write the solution as a .vtu file")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(func=run)
+    p.set_defaults(run=run, func=run)
     return p
 
 

@@ -96,7 +96,8 @@ class Ligaments:
             model: compiled model whose ligaments are site-only spatial tendons.
             materials: material table (keys ``ALL_C5_C6`` ...; a side suffix ``_l``/``_r`` of a
                 tendon name is dropped to find its row).
-            names: the ligament tendons; default every tendon of the model.
+            names: the ligament tendons; default every tendon of the model (and then every row
+                of the table must have its tendon).
 
         Returns:
             The bound ligaments.
@@ -106,11 +107,12 @@ class Ligaments:
                 tendon, an unknown tendon name, a path that is not made of sites only, or bad
                 parameters (naming the ligament and field).
         """
+        complete = names is None  # every row of the table must then have its tendon
         names = (
             tuple(model.tendon(i).name for i in range(model.ntendon)) if names is None else names
         )
         names = tuple(names)
-        _check_names(model, names, materials)
+        _check_names(model, names, materials, complete=complete)
         mat = materials.select(names)
         tendon = np.array([model.tendon(n).id for n in names], dtype=int)
         site_ids, counts = _path_sites(model, names, tendon)
@@ -207,13 +209,19 @@ def bind_ligaments(model: mujoco.MjModel, region: str) -> Ligaments:
     return Ligaments.bind(model, load_materials(region))
 
 
-def _check_names(model: mujoco.MjModel, names: tuple[str, ...], materials: LigamentMaterials):
+def _check_names(
+    model: mujoco.MjModel,
+    names: tuple[str, ...],
+    materials: LigamentMaterials,
+    *,
+    complete: bool = True,
+):
     """Raises InputError listing unknown tendons, tendons without rows and rows without tendons."""
     unknown = [n for n in names if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TENDON, n) < 0]
     keys = set(materials.keys)
     bases = {_SIDE.sub("", n) for n in names}
     extra = [n for n in names if _SIDE.sub("", n) not in keys]
-    missing = [k for k in materials.keys if k not in bases]
+    missing = [k for k in materials.keys if k not in bases] if complete else []
     duplicate = sorted({n for n in names if names.count(n) > 1})
     parts = [
         (f"{len(unknown)} name(s) that are not tendons of the model", unknown),

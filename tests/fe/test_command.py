@@ -31,7 +31,7 @@ def test_prescribed_rotation_prints_json(capsys, tmp_path):
             "--json",
         ]
     )
-    assert args.func(args) == 0
+    assert args.run(args) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["rotation_deg"] == pytest.approx([0, 2, 0])
     assert out["moment_Nm"][1] < 0  # the disc resists flexion

@@ -1,0 +1,76 @@
+"""FE-call reduction of the co-simulation: tangent scheme against the every-stage reference.
+
+Run: python benchmarks/cosim.py [--json] [--quick]
+Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7. The every-stage
+reference and the tangent scheme are compared over the reference window (the whole 0.4 s, or
+with --quick its first 2 ms: every-stage solves the FE 4-5 times per step); the tangent run and
+the bushing run are timed over the whole duration (0.4 s, or 20 ms with --quick). Prints the
+ratios of the issue as JSON with --json.
+"""
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+import spine_mj as sm
+
+FE_LEVELS = ("C5-C6", "C6-C7")
+
+
+def run(coupling, duration, fe=True):
+    spine = sm.load("cervical", fe_discs=FE_LEVELS if fe else (), coupling=coupling)
+    start = time.perf_counter()
+    result = sm.simulate(
+        spine,
+        sm.PureMoment("flexion", 1.5, ramp_s=0.1),
+        duration,
+        record_every_s=min(1e-3, duration / 4),
+    )
+    wall = time.perf_counter() - start
+    solves = sum(v["fe_solves"] for v in result.element_stats.get("fe_discs", {}).values())
+    return result, wall, solves
+
+
+def percent_diff(a, b):
+    """Largest difference of b from a, per level, relative to the level's largest |a| [%]."""
+    scale = np.maximum(np.abs(a).max(axis=0), 1e-12)
+    return float((np.abs(b - a).max(axis=0) / scale).max() * 100)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("--quick", action="store_true")
+    args = parser.parse_args()
+    window, duration = (2e-3, 0.02) if args.quick else (0.4, 0.4)
+    ref, wall_ref, solves_ref = run("every-stage", window)
+    tan, _, solves_tan_window = run("tangent", window)
+    full, wall_tan, solves_tan = run("tangent", duration)
+    _, wall_bush, _ = run("tangent", duration, fe=False)
+    stress = lambda r: r.elements["fe_discs"]["von_mises_peak_Pa"].max(axis=0)  # noqa: E731
+    out = {
+        "reference_window_s": window,
+        "duration_s": duration,
+        "quick": args.quick,
+        "fe_solves_every_stage": solves_ref,
+        "fe_solves_tangent_in_window": solves_tan_window,
+        "fe_solves_tangent": solves_tan,
+        "solve_ratio_in_window": solves_ref / max(solves_tan_window, 1),
+        "max_rotation_diff_percent": percent_diff(ref.rotation_deg(1), tan.rotation_deg(1)),
+        "peak_stress_diff_percent": float(np.max(np.abs(stress(tan) / stress(ref) - 1)) * 100),
+        "wall_s_bushing": round(wall_bush, 2),
+        "wall_s_tangent": round(wall_tan, 2),
+        "wall_s_every_stage": round(wall_ref, 2),
+        "wall_ratio_tangent_to_bushing": round(wall_tan / wall_bush, 1),
+    }
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        for key, value in out.items():
+            print(f"{key:<32}{value}")
+
+
+if __name__ == "__main__":
+    main()
