@@ -113,6 +113,22 @@ class FeDiscs:
                 out[key] = np.array([r[key] for r in rows])
         return out
 
+    def meshes(self, data: mujoco.MjData) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Per disc: world node positions (n, 3) [m] and element von Mises stress (e,) [Pa].
+
+        Both come from the last FE solve; the nodes are placed on the master site (for drawing).
+        """
+        pose = self.pairs.pose(data, velocities=False)
+        n = len(self.names)
+        master = self.pairs.sites.poses(data)[0][n:]
+        out = []
+        for i, scheme in enumerate(self.schemes):
+            disc, sol = scheme.disc, scheme.solution
+            local = disc.mesh.nodes + sol.u
+            world = master[i] + local @ pose.frame[i].T
+            out.append((world, disc.element_stress(sol).von_mises))
+        return out
+
     def counters(self) -> dict[str, dict[str, float]]:
         """FE solves and FE wall time per disc."""
         return {

@@ -59,6 +59,7 @@ class Run:
     element_names: dict[str, tuple[str, ...]]
     element_paths: dict[str, tuple[np.ndarray, tuple[int, ...]]]
     element_stats: dict[str, dict]
+    element_meshes: dict[str, list]
     timestep_s: float
     steps: int
     wall_s: float
@@ -84,6 +85,7 @@ class Recorder:
         self.spine, self.pairs = spine, pairs
         self.body_ids = [spine.model.body(s.name).id for s in spine.anatomy.segments]
         self.drawn = {k: e for k, e in spine.elements.items() if hasattr(e, "points")}
+        self.deformable = {k: e for k, e in spine.elements.items() if hasattr(e, "meshes")}
         self.rows: list[dict] = []
 
     def record(self, data: mujoco.MjData) -> None:
@@ -98,6 +100,7 @@ class Recorder:
                 "quat": data.xquat[self.body_ids].copy(),
                 "el": {k: e.observe(data) for k, e in self.spine.elements.items()},
                 "paths": {k: e.points(data) for k, e in self.drawn.items()},
+                "meshes": {k: e.meshes(data) for k, e in self.deformable.items()},
             }
         )
 
@@ -131,6 +134,19 @@ class Recorder:
             if self.rows
             else {},
             element_stats={k: e.counters() for k, e in els.items() if hasattr(e, "counters")},
+            element_meshes={
+                k: [
+                    (
+                        scheme.disc.mesh,
+                        np.array([r["meshes"][k][i][0] for r in self.rows]),
+                        np.array([r["meshes"][k][i][1] for r in self.rows]),
+                    )
+                    for i, scheme in enumerate(e.schemes)
+                ]
+                for k, e in self.deformable.items()
+            }
+            if self.rows
+            else {},
             timestep_s=self.spine.model.opt.timestep,
             steps=steps,
             wall_s=wall,

@@ -39,6 +39,7 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
     Entities: ``world/<body>`` (transform over ``sim_time``) with a static ``bone`` mesh,
     ``world/ligaments`` (line strips through the viapoints, coloured by tension),
     ``world/contacts`` (contact-force arrows at the contact points),
+    ``world/fe_discs/<level>`` (the FE disc surface coloured by von Mises stress),
     ``rotation/<level>`` (rotation about the mode's axis, deg), and ``<element>/<quantity>/<item>``
     for every scalar or vector observation of the force elements (vectors as their component on
     the mode's axis for moments, as magnitudes otherwise).
@@ -67,6 +68,9 @@ def log_run(rec: rr.RecordingStream, run: Run, *, mesh_dir: Path = MESH_DIR) -> 
     axis, _ = mode_axis(run.load.mode)
     for i, level in enumerate(run.levels):
         _series(rec, f"rotation/{level}", times, run.rotation_deg(axis)[:, i], f"{level} deg")
+    for element, meshes in run.element_meshes.items():
+        for name, (mesh, nodes, von_mises) in zip(run.element_names[element], meshes):
+            _disc_mesh(rec, f"world/{element}/{name}", run.time_s, mesh, nodes, von_mises)
     for element, (points, sizes) in run.element_paths.items():
         tension = run.elements[element].get("tension_N")
         _paths(rec, f"world/{element}", run.time_s, points, sizes, tension)
@@ -93,6 +97,32 @@ def _paths(rec, entity: str, time_s, points, sizes, tension) -> None:
         )
         rec.set_time("sim_time", duration=float(t))
         rec.log(entity, rr.LineStrips3D(strips, radii=0.0005, colors=colors))
+
+
+def _disc_mesh(rec, entity: str, time_s, mesh, nodes, von_mises) -> None:
+    """An FE disc surface following its vertebrae, coloured by von Mises stress.
+
+    Blue is 0, red the peak of the run; the range is logged as ``<entity>/colour_range``.
+    """
+    from spine_mj.fe.stress import vertex_colours
+    from spine_mj.fe.surface import boundary_triangles
+
+    triangles = boundary_triangles(mesh)
+    peak = float(von_mises.max()) if von_mises.size else 0.0
+    rec.log(
+        f"{entity}/colour_range",
+        rr.TextDocument(
+            f"von Mises stress: blue 0 MPa, red {peak / 1e6:.3f} MPa (peak of the run)"
+        ),
+        static=True,
+    )
+    for i, t in enumerate(time_s):
+        rec.set_time("sim_time", duration=float(t))
+        colours = vertex_colours(mesh, von_mises[i], 0.0, max(peak, 1e-9))
+        rec.log(
+            entity,
+            rr.Mesh3D(vertex_positions=nodes[i], triangle_indices=triangles, vertex_colors=colours),
+        )
 
 
 def _arrows(rec, entity: str, time_s, quantities: dict) -> None:

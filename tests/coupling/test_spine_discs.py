@@ -32,3 +32,20 @@ def test_fe_disc_replaces_the_bushing_of_its_level():
 def test_bad_fe_disc_levels(kwargs, match):
     with pytest.raises(InputError, match=match):
         load("lumbar", **kwargs)
+
+
+def test_fe_disc_is_drawn_coloured_by_stress(tmp_path):
+    from rerun.chunk import RrdReader
+
+    from spine_mj.fe.surface import boundary_triangles
+    from spine_mj.viz.recording import write_recording
+
+    spine = load("lumbar", ligaments=False, contacts=False, fe_discs=("L4-L5",))
+    run = simulate(spine, PureMoment("flexion", 4.0, ramp_s=0.004), 0.004, record_every_s=0.002)
+    mesh, nodes, von_mises = run.element_meshes["fe_discs"][0]
+    assert nodes.shape == (3, len(mesh.nodes), 3) and von_mises.shape == (3, len(mesh.hexes))
+    tri = boundary_triangles(mesh)
+    assert len(np.unique(tri)) < len(mesh.nodes)  # only the surface
+    path = write_recording(run, tmp_path / "run.rrd")
+    entities = {c.entity_path for c in RrdReader(path).stream().collect().stream()}
+    assert "/world/fe_discs/L4-L5" in entities and "/world/fe_discs/L4-L5/colour_range" in entities
