@@ -62,6 +62,13 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--duration", type=_finite, default=0.4, help="simulated time [s]")
     sim.add_argument("--out", type=Path, default=None, help="output folder")
     sim.add_argument("--record-every", type=_finite, default=1e-3, help="record interval [s]")
+    sim.add_argument(
+        "--vtu-at",
+        type=_finite,
+        action="append",
+        default=[],
+        help="write FE disc VTU files at this time [s] (repeat)",
+    )
     sim.set_defaults(run=_simulate)
     rom = sub.add_parser("rom", help="quasi-static range of motion per level")
     _common(rom)
@@ -131,6 +138,10 @@ def _simulate(args) -> int:
     load = _moment(args)
     spine = _load(args)
     out = args.out or Path("out") / f"{args.region}-{args.mode}"
+    if args.vtu_at:
+        if "fe_discs" not in spine.elements:
+            raise InputError("--vtu-at needs at least one --fe-disc")
+        spine.elements["fe_discs"].write_vtu_at(args.vtu_at, out / "vtu")
     try:
         run = simulate(
             spine,

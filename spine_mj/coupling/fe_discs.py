@@ -57,6 +57,20 @@ class FeDiscs:
         self.master = self.pairs.sites.body[n:].copy()
         self._bodies = np.concatenate([self.slave, self.master])
         self._user: np.ndarray | None = None
+        self._vtu: list[float] = []
+        self._vtu_folder = None
+        self.vtu_files: list[str] = []
+
+    def write_vtu_at(self, times_s, folder) -> None:
+        """Asks for VTU files (ParaView) of every disc at the given times.
+
+        Each is written at the first accepted step at or after the time, to ``folder`` as
+        ``<level>_t<time>.vtu``.
+        """
+        from pathlib import Path
+
+        self._vtu = sorted(float(t) for t in times_s)
+        self._vtu_folder = Path(folder)
 
     def motion(self, data: mujoco.MjData) -> np.ndarray:
         """Prescribed motion q (N, 6) of every disc at the current positions."""
@@ -102,6 +116,17 @@ class FeDiscs:
         """After an accepted step: every scheme decides whether to solve, and commits."""
         for scheme, q in zip(self.schemes, self.motion(data)):
             scheme.accept(q, data.time)
+        while self._vtu and data.time >= self._vtu[0] - 1e-12:
+            self._write_vtu(self._vtu.pop(0), data.time)
+
+    def _write_vtu(self, requested: float, time_s: float) -> None:
+        from spine_mj.fe.export import write_vtu
+
+        self._vtu_folder.mkdir(parents=True, exist_ok=True)
+        for name, scheme in zip(self.names, self.schemes):
+            path = self._vtu_folder / f"{name}_t{requested:.4f}.vtu"
+            write_vtu(str(path), scheme.disc, scheme.solution)
+            self.vtu_files.append(str(path))
 
     def observe(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Per disc: wrench on the slave (master frame) and stress of the last FE solve (SI)."""

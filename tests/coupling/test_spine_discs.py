@@ -49,3 +49,15 @@ def test_fe_disc_is_drawn_coloured_by_stress(tmp_path):
     path = write_recording(run, tmp_path / "run.rrd")
     entities = {c.entity_path for c in RrdReader(path).stream().collect().stream()}
     assert "/world/fe_discs/L4-L5" in entities and "/world/fe_discs/L4-L5/colour_range" in entities
+
+
+def test_vtu_files_at_chosen_times(tmp_path):
+    import meshio
+
+    spine = load("lumbar", ligaments=False, contacts=False, fe_discs=("L4-L5",))
+    spine.elements["fe_discs"].write_vtu_at([0.002, 0.004], tmp_path)
+    simulate(spine, PureMoment("flexion", 4.0, ramp_s=0.004), 0.004, record_every_s=0.002)
+    files = sorted(p.name for p in tmp_path.iterdir())
+    assert files == ["L4-L5_t0.0020.vtu", "L4-L5_t0.0040.vtu"]
+    mesh = meshio.read(tmp_path / files[-1])
+    assert mesh.cell_data["von_mises_Pa"][0].max() > 0
