@@ -14,22 +14,10 @@ from spine_mj.ligaments import (
     strain,
     strain_rate,
 )
+from tests.ligaments.spec import reference_force
 
 # K L0 = 1000 N per unit strain
 P = dict(stiffness=1e5, rest_length=0.01, toe_strain=0.1, failure_strain=0.3)
-
-
-def reference_force(eps, rate, k, l0, eps_b, eps_f, c):
-    """Slow scalar transcription of eq 10-11 with the failure plateau."""
-    if eps <= 0.0:
-        return 0.0
-    if eps < eps_b:
-        f_e = k * l0 * eps * eps / (2.0 * eps_b)
-    elif eps < eps_f:
-        f_e = k * l0 * (eps - eps_b / 2.0)
-    else:
-        f_e = k * l0 * (eps_f - eps_b / 2.0)
-    return f_e * (1.0 + c * rate) if rate > 0.0 else f_e
 
 
 @pytest.mark.parametrize(

@@ -16,29 +16,9 @@ from spine_mj.ligaments import (
     strain,
 )
 from spine_mj.ligaments.materials import table_path
+from tests.ligaments.spec import CERVICAL_49, LUMBAR_35
 
 FITS = Path(__file__).resolve().parents[2] / "spine_mj" / "data" / "fits"
-
-LOWER = ["C2_C3", "C3_C4", "C4_C5", "C5_C6", "C6_C7", "C7_T1"]
-CERVICAL_49 = (
-    [f"{t}_{lv}" for lv in LOWER for t in ("ALL", "PLL", "LF", "ISL")]
-    + [f"CL_{lv}_{s}" for lv in LOWER for s in "lr"]
-    + ["TL_C1", "AL_C0_C2_l", "AL_C0_C2_r", "APL_C0_C2", "TM_C0_C2", "AAOM_C0_C1", "PAOM_C0_C1"]
-    + ["AAAM_C1_C2", "PAAM_C1_C2", "CL_C0_C1_l", "CL_C0_C1_r", "CL_C1_C2_l", "CL_C1_C2_r"]
-)
-LUMBAR_35 = [
-    name
-    for lv in ("L1_L2", "L2_L3", "L3_L4", "L4_L5", "L5_S1")
-    for name in (
-        f"ALL_{lv}",
-        f"PLL_{lv}",
-        f"LF_{lv}",
-        f"ISL_{lv}",
-        f"SSL_{lv}",
-        f"CL_{lv}_l",
-        f"CL_{lv}_r",
-    )
-]
 
 
 def raw_rows(region):

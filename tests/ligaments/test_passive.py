@@ -13,6 +13,7 @@ from spine_mj.ligaments.materials import LigamentMaterials
 from spine_mj.ligaments.passive import Ligaments, bind_ligaments
 from spine_mj.ligaments.paths import add_ligaments, ligament_paths
 from spine_mj.xml.builder import build_spec
+from tests.ligaments.spec import reference_force
 
 REGIONS = ["cervical", "lumbar"]
 
@@ -48,19 +49,6 @@ def perturbed(model, seed, *, slide_m=2e-4, angle_rad=0.02, speed=0.05):
     return data
 
 
-def law(eps, rate, k, l0, eps_b, eps_f, c):
-    """Scalar transcription of eq 10-11 with the failure plateau."""
-    if eps <= 0.0:
-        return 0.0
-    if eps < eps_b:
-        f_e = k * l0 * eps * eps / (2.0 * eps_b)
-    elif eps < eps_f:
-        f_e = k * l0 * (eps - eps_b / 2.0)
-    else:
-        f_e = k * l0 * (eps_f - eps_b / 2.0)
-    return f_e * (1.0 + c * rate) if rate > 0.0 else f_e
-
-
 def tendon_sites(model, t):
     adr, num = model.tendon_adr[t], model.tendon_num[t]
     return [int(model.wrap_objid[j]) for j in range(adr, adr + num)]
@@ -74,7 +62,7 @@ def reference_tensions(model, data, lig):
         eps = (data.ten_length[t] - l0) / l0
         rate = data.ten_velocity[t] / l0
         p = (lig.stiffness[i], l0, lig.toe_strain[i], lig.failure_strain[i], lig.damping[i])
-        out.append(law(eps, rate, *p))
+        out.append(reference_force(eps, rate, *p))
     return np.array(out)
 
 

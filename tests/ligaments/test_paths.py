@@ -17,19 +17,8 @@ from spine_mj.ligaments.paths import (
     ligament_paths,
 )
 from spine_mj.xml.builder import build_spec
+from tests.ligaments.spec import CERVICAL_49, LUMBAR_35
 
-LOWER = ["C2_C3", "C3_C4", "C4_C5", "C5_C6", "C6_C7", "C7_T1"]
-CERVICAL_49 = (
-    [f"{t}_{lv}" for lv in LOWER for t in ("ALL", "PLL", "LF", "ISL")]
-    + [f"CL_{lv}_{s}" for lv in LOWER for s in "lr"]
-    + ["TL_C1", "AL_C0_C2_l", "AL_C0_C2_r", "APL_C0_C2", "TM_C0_C2", "AAOM_C0_C1", "PAOM_C0_C1"]
-    + ["AAAM_C1_C2", "PAAM_C1_C2", "CL_C0_C1_l", "CL_C0_C1_r", "CL_C1_C2_l", "CL_C1_C2_r"]
-)
-LUMBAR_35 = [
-    f"{t}_{lv}"
-    for lv in ("L1_L2", "L2_L3", "L3_L4", "L4_L5", "L5_S1")
-    for t in ("ALL", "PLL", "LF", "ISL", "SSL", "CL_l", "CL_r")
-]
 LUMBAR_35 = [re.sub(r"^CL_([lr])_(.*)$", r"CL_\2_\1", n) for n in LUMBAR_35]
 EXPECTED = {"cervical": CERVICAL_49, "lumbar": LUMBAR_35}
 VIA = {"TL_C1": ("C1", "C2", "C1"), "TM_C0_C2": ("C2", "C2", "head")}
