@@ -19,7 +19,6 @@ from spine_mj.ligaments.paths import (
 from spine_mj.xml.builder import build_spec
 from tests.ligaments.spec import CERVICAL_49, LUMBAR_35
 
-LUMBAR_35 = [re.sub(r"^CL_([lr])_(.*)$", r"CL_\2_\1", n) for n in LUMBAR_35]
 EXPECTED = {"cervical": CERVICAL_49, "lumbar": LUMBAR_35}
 VIA = {"TL_C1": ("C1", "C2", "C1"), "TM_C0_C2": ("C2", "C2", "head")}
 """The two cervical ligaments with a viapoint between their ends."""
