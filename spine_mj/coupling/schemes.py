@@ -129,8 +129,11 @@ class EveryStage(Scheme):
 class Tangent(Scheme):
     """W(q) = W_ref + K_ref (q - q_ref); re-solve when the scaled motion change reaches 1.
 
-    A check solve also happens every ``check_every_s``; its relative prediction error tunes the
-    motion scale: halved above ``target_error``, grown by 25 % below a quarter of it (bounded).
+    A check solve also happens when the check interval has passed since the last solve; its
+    relative prediction error tunes both the motion scale and the check interval: halved above
+    ``target_error``, grown by 25 % (interval: doubled) below a quarter of it, the interval
+    starting at ``first_check_s`` and bounded by ``check_every_s``. A tension-only fibre network
+    has no single tangent at rest, so the first predictions are checked early.
     """
 
     name = "tangent"
@@ -141,18 +144,20 @@ class Tangent(Scheme):
         *,
         scale: MotionScale = MotionScale(),  # noqa: B008
         check_every_s: float = 2e-3,
+        first_check_s: float = 2.5e-4,
         target_error: float = 2e-3,
     ):
         super().__init__(disc, tangent=True)
         self.scale, self.initial_scale = scale, scale
         self.check_every_s, self.target_error = check_every_s, target_error
+        self.interval = min(first_check_s, check_every_s)
         self.errors: list[float] = []
 
     def predict(self, q, t):  # noqa: D102
         return self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
 
     def accept(self, q, t):  # noqa: D102
-        if self.scale.norm(q - self.q_ref) < 1.0 and t - self.t_ref < self.check_every_s:
+        if self.scale.norm(q - self.q_ref) < 1.0 and t - self.t_ref < self.interval:
             return
         predicted = self.predict(q, t)
         sol = self._solve(q, t - self.t_ref, tangent=True)
@@ -162,17 +167,19 @@ class Tangent(Scheme):
         self._commit(q, t, sol)
 
     def _adapt(self, err: float) -> None:
-        factor = 0.5 if err > self.target_error else 1.25 if err < 0.25 * self.target_error else 1.0
-        lo, hi = 1e-3, 4.0
+        if err > self.target_error:
+            factor, interval_factor = 0.5, 0.5
+        elif err < 0.25 * self.target_error:
+            factor, interval_factor = 1.25, 2.0
+        else:
+            factor, interval_factor = 1.0, 1.0
+        self.interval = float(np.clip(self.interval * interval_factor, 1e-5, self.check_every_s))
+        init = self.initial_scale
         t = np.clip(
-            self.scale.translation_m * factor,
-            lo * self.initial_scale.translation_m,
-            hi * self.initial_scale.translation_m,
+            self.scale.translation_m * factor, 1e-3 * init.translation_m, 4.0 * init.translation_m
         )
         r = np.clip(
-            self.scale.rotation_rad * factor,
-            lo * self.initial_scale.rotation_rad,
-            hi * self.initial_scale.rotation_rad,
+            self.scale.rotation_rad * factor, 1e-3 * init.rotation_rad, 4.0 * init.rotation_rad
         )
         self.scale = MotionScale(float(t), float(r))
 
