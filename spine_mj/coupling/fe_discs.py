@@ -57,6 +57,9 @@ class FeDiscs:
         self.master = self.pairs.sites.body[n:].copy()
         self._bodies = np.concatenate([self.slave, self.master])
         self._user: np.ndarray | None = None
+        self.solve_at_records = True
+        """Solve the FE at every record time, so recorded stresses are not those of an older
+        solve (the wrench is predicted either way)."""
         self._vtu: list[float] = []
         self._vtu_folder = None
         self.vtu_files: list[str] = []
@@ -112,10 +115,14 @@ class FeDiscs:
         np.add.at(xfrc, self._bodies, rows)
         data.xfrc_applied[:] = xfrc
 
-    def commit(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """After an accepted step: every scheme decides whether to solve, and commits."""
+    def commit(self, model: mujoco.MjModel, data: mujoco.MjData, *, solve: bool = False) -> None:
+        """After an accepted step: every scheme decides whether to solve, and commits.
+
+        ``solve`` forces a solve at this state (the stepping loop asks for one before it records,
+        so that the recorded stresses belong to the recorded state).
+        """
         for scheme, q in zip(self.schemes, self.motion(data)):
-            scheme.accept(q, data.time)
+            scheme.accept(q, data.time, force=solve)
         while self._vtu and data.time >= self._vtu[0] - 1e-12:
             self._write_vtu(self._vtu.pop(0), data.time)
 

@@ -107,8 +107,11 @@ class Scheme:
         """The wrench (6,) at motion q and time t."""
         raise NotImplementedError
 
-    def accept(self, q: np.ndarray, t: float) -> None:
-        """Called once per accepted step, at motion q and time t."""
+    def accept(self, q: np.ndarray, t: float, *, force: bool = False) -> None:
+        """Called once per accepted step, at motion q and time t.
+
+        ``force`` asks for a solve (so that stresses are current at a record time).
+        """
         raise NotImplementedError
 
 
@@ -122,7 +125,7 @@ class EveryStage(Scheme):
             return self.solution.wrench
         return self._solve(q, t - self.t_ref, tangent=False).wrench
 
-    def accept(self, q, t):  # noqa: D102
+    def accept(self, q, t, *, force=False):  # noqa: D102
         self._commit(q, t, self._solve(q, t - self.t_ref, tangent=False))
 
 
@@ -156,8 +159,9 @@ class Tangent(Scheme):
     def predict(self, q, t):  # noqa: D102
         return self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
 
-    def accept(self, q, t):  # noqa: D102
-        if self.scale.norm(q - self.q_ref) < 1.0 and t - self.t_ref < self.interval:
+    def accept(self, q, t, *, force=False):  # noqa: D102
+        due = force and t > self.t_ref
+        if not due and self.scale.norm(q - self.q_ref) < 1.0 and t - self.t_ref < self.interval:
             return
         predicted = self.predict(q, t)
         sol = self._solve(q, t - self.t_ref, tangent=True)
@@ -221,8 +225,9 @@ class Regression(Scheme):
         coef, *_ = np.linalg.lstsq(x * w[:, None], np.array(self.ws) * w[:, None], rcond=None)
         return np.concatenate([[1.0], q - q0]) @ coef
 
-    def accept(self, q, t):  # noqa: D102
-        if self._distances(q).min() < 1.0 and t - self.t_ref < self.check_every_s:
+    def accept(self, q, t, *, force=False):  # noqa: D102
+        due = force and t > self.t_ref
+        if not due and self._distances(q).min() < 1.0 and t - self.t_ref < self.check_every_s:
             return
         sol = self._solve(q, t - self.t_ref, tangent=False)
         self._commit(q, t, sol)

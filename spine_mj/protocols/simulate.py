@@ -274,7 +274,10 @@ def simulate(
                 if committers or recording:
                     sync(model, data)
                 for element in committers:
-                    element.commit(model, data)
+                    if recording and hasattr(element, "solve_at_records"):
+                        element.commit(model, data, solve=element.solve_at_records)
+                    else:
+                        element.commit(model, data)
                 if after_step is not None:
                     after_step(model, data)
                 if recording:
