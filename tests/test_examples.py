@@ -1,0 +1,20 @@
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def test_neck_flexion_example_runs_and_writes_its_files(tmp_path):
+    proc = subprocess.run(
+        [sys.executable, str(EXAMPLES / "neck_flexion.py"), str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "C5-C6" in proc.stdout
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["mode"] == "flexion" and summary["levels"]["C5-C6"]["final_rotation_deg"] > 0
+    assert (tmp_path / "run.rrd").stat().st_size > 0
