@@ -12,6 +12,8 @@ from spine_mj.protocols.loads import mode_axis
 from spine_mj.protocols.simulate import Run
 
 AXES = ("x", "y", "z")
+POINT_KEYS = ("point_m", "force_vector_N")
+"""Observed per-item vectors that say where a force acts, not how much: no peaks, drawn in 3D."""
 
 
 def summary(run: Run) -> dict:
@@ -64,7 +66,7 @@ def _peaks(run: Run, element: str) -> dict:
     """Per item, the peak magnitude of every observed quantity (vectors: Euclidean norm)."""
     out: dict[str, dict[str, float]] = {}
     for quantity, series in run.elements[element].items():
-        if quantity in ("point_m", "force_vector_N"):  # where, not how much
+        if quantity in POINT_KEYS:
             continue
         mags = np.linalg.norm(series, axis=2) if series.ndim == 3 else np.abs(series)
         for i, item in enumerate(run.element_names[element]):

@@ -53,9 +53,7 @@ class FeDiscs:
         self.stress = stress
         n = len(self.names)
         self.slave_offset = np.zeros((n, 3)) if slave_offset is None else np.asarray(slave_offset)
-        self.slave = self.pairs.sites.body[:n].copy()
-        self.master = self.pairs.sites.body[n:].copy()
-        self._bodies = np.concatenate([self.slave, self.master])
+        self._bodies = self.pairs.sites.body.copy()  # slaves, then masters
         self._user: np.ndarray | None = None
         self.solve_at_records = True
         """Solve the FE at every record time, so recorded stresses are not those of an older

@@ -80,7 +80,6 @@ class Scheme:
     def __init__(self, disc: DiscSolver, *, tangent: bool = False):
         self.disc = disc
         self.counters = Counters()
-        self._needs_tangent = tangent
         self.q_ref = np.zeros(6)
         self.t_ref = 0.0
         self.solution = self._solve(self.q_ref, None, tangent=tangent)

@@ -28,7 +28,7 @@ from spine_mj.fe import params as fe_params
 from spine_mj.fe.disc import Disc
 from spine_mj.fe.mesh import Mesh, cylinder_mesh
 from spine_mj.protocols.rom import KineticDamping
-from spine_mj.protocols.simulate import sync
+from spine_mj.protocols.simulate import bracketed, sync
 from spine_mj.units import MPA
 
 YOUNG = 31831.0 * MPA
@@ -143,18 +143,14 @@ def _settle(model, data, element, load_world: np.ndarray, max_time_s: float) -> 
     lower = model.body("lower").id
     site = model.site("CYL_sup").id
     relax = KineticDamping(start_s=0.0)
-    bracket = hasattr(element, "begin_step")
+    bracket = [element] if hasattr(element, "begin_step") else []
     steps = int(max_time_s / model.opt.timestep)
     with passive_forces(model, element.apply):
         for _ in range(steps):
             lever = data.site_xpos[site] - data.xipos[lower]
             data.xfrc_applied[lower, :3] = load_world[:3]
             data.xfrc_applied[lower, 3:] = load_world[3:] + np.cross(lever, load_world[:3])
-            if bracket:
-                element.begin_step(data)
-            mujoco.mj_step(model, data)
-            if bracket:
-                element.end_step(data)
+            bracketed(bracket, data, lambda: mujoco.mj_step(model, data))
             sync(model, data)
             if hasattr(element, "commit"):
                 element.commit(model, data)

@@ -164,7 +164,7 @@ def _gravity(model: mujoco.MjModel, on: bool) -> Iterator[None]:
         model.opt.gravity[:] = saved
 
 
-def _bracketed(elements: list, data: mujoco.MjData, call: Callable[[], None]) -> None:
+def bracketed(elements: list, data: mujoco.MjData, call: Callable[[], None]) -> None:
     """Runs ``call`` between the elements' ``begin_step`` and ``end_step`` (user loads kept)."""
     for e in elements:
         e.begin_step(data)
@@ -262,13 +262,13 @@ def simulate(
             total=n_steps, disable=not show, unit="step", desc=f"{spine.region} {load.mode}"
         ) as bar,
     ):
-        _bracketed(bracket, data, lambda: mujoco.mj_forward(model, data))
+        bracketed(bracket, data, lambda: mujoco.mj_forward(model, data))
         recorder.record(data)
         try:
             for step in range(1, n_steps + 1):
                 bound.apply(data)
                 t_before = data.time
-                _bracketed(bracket, data, lambda: mujoco.mj_step(model, data))
+                bracketed(bracket, data, lambda: mujoco.mj_step(model, data))
                 _check(model, data, t_before)
                 recording = step % every == 0 or step == n_steps
                 if committers or recording:

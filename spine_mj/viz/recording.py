@@ -14,10 +14,9 @@ import trimesh
 from spine_mj.meshes import MESH_DIR, mesh_file
 from spine_mj.protocols.loads import mode_axis
 from spine_mj.protocols.simulate import Run
+from spine_mj.results import POINT_KEYS
 
 BONE = (227, 217, 201)
-POINT_KEYS = ("point_m", "force_vector_N")
-"""Per-item vectors drawn in 3D rather than plotted as series."""
 ARROW_M_PER_N = 2e-4
 """Drawn length of contact-force arrows [m per N]."""
 
