@@ -1,11 +1,11 @@
 """FE-call reduction of the co-simulation: tangent scheme against the every-stage reference.
 
-Run: python benchmarks/cosim.py [--json] [--quick]
-Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7. The every-stage
-reference and the tangent scheme are compared over the reference window (the whole 0.4 s, or
-with --quick its first 2 ms: every-stage solves the FE 4-5 times per step); the tangent run and
-the bushing run are timed over the whole duration (0.4 s, or 20 ms with --quick). Prints the
-ratios of the issue as JSON with --json.
+Run: python benchmarks/cosim.py [--json] [--quick] [--window S]
+Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7, records every
+1 ms. The every-stage reference and the tangent scheme are compared over the reference window
+(--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
+the FE 4-5 times per 50 us step, about 90 000 solves over 0.4 s); the tangent run and the bushing
+run are timed over the whole duration. Prints the ratios of the issue (as JSON with --json).
 """
 
 import argparse
@@ -20,6 +20,7 @@ FE_LEVELS = ("C5-C6", "C6-C7")
 
 
 def run(coupling, duration, fe=True):
+    """One cervical flexion run: result, wall time [s], FE solves and factorisations."""
     spine = sm.load("cervical", fe_discs=FE_LEVELS if fe else (), coupling=coupling)
     start = time.perf_counter()
     result = sm.simulate(
@@ -30,7 +31,9 @@ def run(coupling, duration, fe=True):
     )
     wall = time.perf_counter() - start
     solves = sum(v["fe_solves"] for v in result.element_stats.get("fe_discs", {}).values())
-    return result, wall, solves
+    fe = spine.elements.get("fe_discs")
+    factorizations = sum(s.disc.factors.factorizations for s in fe.schemes) if fe else 0
+    return result, wall, solves, factorizations
 
 
 def percent_diff(a, b):
@@ -43,12 +46,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--window", type=float, default=None, help="reference window [s]")
     args = parser.parse_args()
     window, duration = (2e-3, 0.02) if args.quick else (0.4, 0.4)
-    ref, wall_ref, solves_ref = run("every-stage", window)
-    tan, _, solves_tan_window = run("tangent", window)
-    full, wall_tan, solves_tan = run("tangent", duration)
-    _, wall_bush, _ = run("tangent", duration, fe=False)
+    window = min(args.window, duration) if args.window else window
+    ref, wall_ref, solves_ref, _ = run("every-stage", window)
+    tan, _, solves_tan_window, _ = run("tangent", window)
+    full, wall_tan, solves_tan, factorizations = run("tangent", duration)
+    _, wall_bush, _, _ = run("tangent", duration, fe=False)
     stress = lambda r: r.elements["fe_discs"]["von_mises_peak_Pa"].max(axis=0)  # noqa: E731
     out = {
         "reference_window_s": window,
@@ -57,6 +62,7 @@ def main():
         "fe_solves_every_stage": solves_ref,
         "fe_solves_tangent_in_window": solves_tan_window,
         "fe_solves_tangent": solves_tan,
+        "factorizations_tangent": factorizations,
         "solve_ratio_in_window": solves_ref / max(solves_tan_window, 1),
         "max_rotation_diff_percent": percent_diff(ref.rotation_deg(1), tan.rotation_deg(1)),
         "peak_stress_diff_percent": float(np.max(np.abs(stress(tan) / stress(ref) - 1)) * 100),

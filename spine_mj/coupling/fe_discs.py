@@ -26,7 +26,7 @@ class FeDiscs:
         names: level names.
         pairs: the bound site pairs.
         schemes: one FE scheme per disc (each holds its FE disc and counters).
-        stress: optional callable ``(scheme) -> dict`` of stress outputs of the last solve.
+        stress: optional callable ``(disc, solution) -> dict`` of stress outputs.
     """
 
     def __init__(
@@ -43,7 +43,7 @@ class FeDiscs:
             model: the compiled model.
             levels: level names (sites ``<level>_sup`` / ``<level>_inf``).
             schemes: one scheme per level.
-            stress: optional ``(scheme) -> dict`` of stress outputs to observe.
+            stress: optional ``(disc, solution) -> dict`` of stress outputs to observe.
             slave_offset: (N, 3) vector from the slave site to the FE's slave point P1, in the
                 slave frame [m] (zero when the FE disc height equals the site distance).
         """
@@ -56,8 +56,10 @@ class FeDiscs:
         self._bodies = self.pairs.sites.body.copy()  # slaves, then masters
         self._user: np.ndarray | None = None
         self.solve_at_records = True
-        """Solve the FE at every record time, so recorded stresses are not those of an older
-        solve (the wrench is predicted either way)."""
+        """Bring the FE state up to date at every record time (each scheme's ``current``: a
+        solve, or the tangent scheme's first-order extrapolation), so that recorded stresses
+        are not those of an older solve (the wrench is predicted either way)."""
+        self._current: list | None = None
         self._vtu: list[float] = []
         self._vtu_folder = None
         self.vtu_files: list[str] = []
@@ -119,8 +121,13 @@ class FeDiscs:
         ``solve`` forces a solve at this state (the stepping loop asks for one before it records,
         so that the recorded stresses belong to the recorded state).
         """
-        for scheme, q in zip(self.schemes, self.motion(data)):
-            scheme.accept(q, data.time, force=solve)
+        q = self.motion(data)
+        if solve:
+            self._current = [s.current(qi, data.time) for s, qi in zip(self.schemes, q)]
+        else:
+            self._current = None
+            for scheme, qi in zip(self.schemes, q):
+                scheme.accept(qi, data.time)
         while self._vtu and data.time >= self._vtu[0] - 1e-12:
             self._write_vtu(self._vtu.pop(0), data.time)
 
@@ -128,17 +135,23 @@ class FeDiscs:
         from spine_mj.fe.export import write_vtu
 
         self._vtu_folder.mkdir(parents=True, exist_ok=True)
-        for name, scheme in zip(self.names, self.schemes):
+        for name, scheme, sol in zip(self.names, self.schemes, self.solutions()):
             path = self._vtu_folder / f"{name}_t{requested:.4f}.vtu"
-            write_vtu(str(path), scheme.disc, scheme.solution)
+            write_vtu(str(path), scheme.disc, sol)
             self.vtu_files.append(str(path))
 
+    def solutions(self) -> list:
+        """Per disc: the FE state of the last commit (brought up to date there at a record)."""
+        if self._current is not None:
+            return self._current
+        return [s.solution for s in self.schemes]
+
     def observe(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
-        """Per disc: wrench on the slave (master frame) and stress of the last FE solve (SI)."""
+        """Per disc: wrench on the slave (master frame) and stress of :meth:`solutions` (SI)."""
         w, _ = self.wrenches(data)
         out = {"force_N": w[:, :3], "moment_Nm": w[:, 3:]}
         if self.stress is not None:
-            rows = [self.stress(s) for s in self.schemes]
+            rows = [self.stress(s.disc, sol) for s, sol in zip(self.schemes, self.solutions())]
             for key in rows[0]:
                 out[key] = np.array([r[key] for r in rows])
         return out
@@ -146,22 +159,26 @@ class FeDiscs:
     def meshes(self, data: mujoco.MjData) -> list[tuple[np.ndarray, np.ndarray]]:
         """Per disc: world node positions (n, 3) [m] and element von Mises stress (e,) [Pa].
 
-        Both come from the last FE solve; the nodes are placed on the master site (for drawing).
+        Both come from :meth:`solutions`; the nodes are placed on the master site (for drawing).
         """
         pose = self.pairs.pose(data, velocities=False)
         n = len(self.names)
         master = self.pairs.sites.poses(data)[0][n:]
         out = []
-        for i, scheme in enumerate(self.schemes):
-            disc, sol = scheme.disc, scheme.solution
+        for i, (scheme, sol) in enumerate(zip(self.schemes, self.solutions())):
+            disc = scheme.disc
             local = disc.mesh.nodes + sol.u
             world = master[i] + local @ pose.frame[i].T
             out.append((world, disc.element_stress(sol).von_mises))
         return out
 
     def counters(self) -> dict[str, dict[str, float]]:
-        """FE solves and FE wall time per disc."""
+        """FE solves, extrapolations (records between solves) and FE wall time per disc [s]."""
         return {
-            n: {"fe_solves": s.counters.solves, "fe_wall_s": round(s.counters.wall_s, 3)}
+            n: {
+                "fe_solves": s.counters.solves,
+                "fe_extrapolations": s.counters.extrapolations,
+                "fe_wall_s": round(s.counters.wall_s, 3),
+            }
             for n, s in zip(self.names, self.schemes)
         }

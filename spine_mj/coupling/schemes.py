@@ -9,7 +9,8 @@ solve is the time since the last committed solve.
 * ``Regression``: the paper's method; a weighted linear regression of recent FE outputs against
   the prescribed motion, re-solved when the motion leaves the neighbourhood of the samples.
 * ``Tangent``: first-order prediction from the FE's consistent 6x6 tangent about the last solve,
-  with an error indicator (scaled motion since the solve, plus a periodic check solve whose
+  plus the viscoelastic relaxation of the wrench since that solve (from the FE's history), with
+  an error indicator (scaled motion since the solve, plus a periodic check solve whose
   prediction error adapts the motion tolerance).
 """
 
@@ -41,9 +42,10 @@ class DiscSolver(Protocol):
 
 @dataclasses.dataclass
 class Counters:
-    """FE solves and FE wall time of one disc [s]."""
+    """FE solves, first-order extrapolations of the FE state and all FE wall time of a disc [s]."""
 
     solves: int = 0
+    extrapolations: int = 0
     wall_s: float = 0.0
 
 
@@ -113,6 +115,15 @@ class Scheme:
         """
         raise NotImplementedError
 
+    def current(self, q: np.ndarray, t: float):
+        """Accepts the step at (q, t) and returns the FE solution that describes it.
+
+        Used at record times, so that recorded stresses belong to the recorded state; this
+        default solves there.
+        """
+        self.accept(q, t, force=True)
+        return self.solution
+
 
 class EveryStage(Scheme):
     """Solve the FE at every force evaluation and at every accepted step (the reference)."""
@@ -129,7 +140,11 @@ class EveryStage(Scheme):
 
 
 class Tangent(Scheme):
-    """W(q) = W_ref + K_ref (q - q_ref); re-solve when the scaled motion change reaches 1.
+    """W(q, t) = W_ref + K_ref (q - q_ref) + relaxation; re-solve when the scaled motion reaches 1.
+
+    The relaxation term is the wrench the FE's Prony history releases while the slave is held,
+    sum_i rate_i tau_i (1 - exp(-(t - t_ref) / tau_i)) (``Disc.relaxation_rate``): without it
+    the prediction error of a viscoelastic disc grows with the time since the solve.
 
     A check solve also happens when the check interval has passed since the last solve; its
     relative prediction error tunes both the motion scale and the check interval: halved above
@@ -145,18 +160,34 @@ class Tangent(Scheme):
         disc: DiscSolver,
         *,
         scale: MotionScale = MotionScale(),  # noqa: B008
-        check_every_s: float = 2e-3,
+        check_every_s: float = 2e-2,
         first_check_s: float = 2.5e-4,
-        target_error: float = 2e-3,
+        target_error: float = 5e-3,
     ):
         super().__init__(disc, tangent=True)
+        self.rates = self._rates()
         self.scale, self.initial_scale = scale, scale
         self.check_every_s, self.target_error = check_every_s, target_error
         self.interval = min(first_check_s, check_every_s)
         self.errors: list[float] = []
+        self.record_motion = 0.25
+
+    def _rates(self) -> np.ndarray:
+        """Relaxation rates (terms, 6) of the committed solution (none without a Prony series)."""
+        rate = getattr(self.disc, "relaxation_rate", None)
+        if rate is None:
+            return np.zeros((0, 6))
+        start = time.perf_counter()
+        out = rate(self.solution)
+        self.counters.wall_s += time.perf_counter() - start
+        return out
 
     def predict(self, q, t):  # noqa: D102
-        return self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
+        w = self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
+        if len(self.rates) and t > self.t_ref:
+            tau = self.disc.prony.tau
+            w = w + (tau * -np.expm1(-(t - self.t_ref) / tau)) @ self.rates
+        return w
 
     def accept(self, q, t, *, force=False):  # noqa: D102
         due = force and t > self.t_ref
@@ -168,6 +199,25 @@ class Tangent(Scheme):
         self.errors.append(float(err))
         self._adapt(err)
         self._commit(q, t, sol)
+        self.rates = self._rates()
+
+    def current(self, q, t):
+        """Accepts the step, then extrapolates the last solve to (q, t) to first order.
+
+        The FE state (displacements, stresses) follows the same first-order prediction as the
+        wrench, at the cost of one element evaluation instead of a solve. Within
+        ``record_motion`` (scaled motion) of the last solve that solve itself is returned: its
+        fields lag by at most a quarter of the re-solve motion and by the relaxation since it
+        (at most the check interval old).
+        """
+        self.accept(q, t)
+        if self.scale.norm(q - self.q_ref) <= self.record_motion:
+            return self.solution
+        start = time.perf_counter()
+        out = self.disc.extrapolate(self.solution, q, t - self.t_ref, wrench=self.predict(q, t))
+        self.counters.extrapolations += 1
+        self.counters.wall_s += time.perf_counter() - start
+        return out
 
     def _adapt(self, err: float) -> None:
         if err > self.target_error:

@@ -13,9 +13,8 @@ from spine_mj.fe import levels as fe_levels
 from spine_mj.fe import stress as fe_stress
 
 
-def disc_stress(scheme) -> dict[str, float]:
-    """Peak von Mises stress and nucleus pressure [Pa] of a scheme's last FE solve."""
-    disc, sol = scheme.disc, scheme.solution
+def disc_stress(disc, sol) -> dict[str, float]:
+    """Peak von Mises stress and nucleus pressure [Pa] of an FE disc solution."""
     st = fe_stress.element_stress(sol.fields, disc.params)
     return {
         "von_mises_peak_Pa": float(st.von_mises.max()),

@@ -50,7 +50,9 @@ class Solution:
     dt: float | None
     fields: element.Result
     predictor: tuple | None = dataclasses.field(default=None, repr=False, compare=False)
-    """(K_ff factor, K_fu) at the solution, reused to predict the next solve after commit."""
+    """(K_ff, K_fu) at the solution, reused to predict the next solve after commit."""
+    sensitivity: np.ndarray | None = dataclasses.field(default=None, repr=False, compare=False)
+    """d(free displacements)/dq at the solution, shape (free DOFs, 6), with the tangent."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -76,7 +78,8 @@ class Disc:
         backend: str = "superlu",
         tol: Tolerances = Tolerances(),  # noqa: B008
     ):
-        self.mesh, self.params, self.prony, self.backend = mesh, params, prony, backend
+        self.mesh, self.params, self.prony = mesh, params, prony
+        self.backend = backend
         grad, wdet = hex8.reference_gradients(mesh.nodes, mesh.hexes)
         self.geometry = element.Geometry(grad, wdet, wdet.sum(axis=1))
         self.pattern = assemble.pattern(mesh.hexes, len(mesh.nodes))
@@ -101,6 +104,17 @@ class Disc:
         self.max_substeps = tol.max_substeps
         self._predictor = None
         self.state = self.initial_state()
+
+    @property
+    def backend(self) -> str:
+        """Sparse factorisation backend (see :mod:`spine_mj.fe.linsolve`)."""
+        return self._backend
+
+    @backend.setter
+    def backend(self, value: str) -> None:
+        self._backend = value
+        self.factors = linsolve.ReusedFactor(value)
+        self._predictor = None
 
     @property
     def state(self) -> State:
@@ -194,7 +208,7 @@ class Disc:
                 evaluate,
                 u.ravel()[self.free],
                 self._tol,
-                backend=self.backend,
+                linear=self._linear,
                 load_step=f"{k}/{n_sub}",
             )
             u = u.ravel().copy()
@@ -202,8 +216,8 @@ class Disc:
             u = u.reshape(-1, 3)
             q_prev, iterations = q_k, iterations + it + it2
         w = self._wrench(q, ev[1])
-        k6, pred = self._tangent(q, ev) if tangent else (None, None)
-        return Solution(q, w, k6, u, iterations, n_sub, dt, ev[3][0], pred)
+        k6, pred, sens = self._tangent(q, ev) if tangent else (None, None, None)
+        return Solution(q, w, k6, u, iterations, n_sub, dt, ev[3][0], pred, sens)
 
     def _predict_linear(self, u, q_old, q_new, dt):
         """Consistent predictor: u_f -= K_ff^-1 (r_f + K_fu du_u) at the start state."""
@@ -211,9 +225,10 @@ class Disc:
             return u, 0
         new = self._predict(u, q_old, q_new)
         if self._predictor is not None and u is self.state.u:
-            factor, kfu = self._predictor  # the committed state is converged: r_f = 0
+            kff, kfu = self._predictor  # the committed state is converged: r_f = 0
             out = new.ravel().copy()
-            out[self.free] = u.ravel()[self.free] - factor(kfu @ (new - u).ravel()[self.up_dofs])
+            du_u = (new - u).ravel()[self.up_dofs]
+            out[self.free] = u.ravel()[self.free] - self._linear(kff, kfu @ du_u)
             return out.reshape(-1, 3), 0
         evaluate = self._evaluator(u.ravel(), dt)
         try:
@@ -222,11 +237,71 @@ class Disc:
             return new, 0
         du_u = (new - u).ravel()[self.up_dofs]
         kfu = assemble.extract(self.blocks.fu, data)
-        du_f = -self._factor(kff)(r_f + kfu @ du_u)
+        du_f = -self._linear(kff, r_f + kfu @ du_u)
         out = u.ravel().copy()
         out[self.free] += du_f
         out[self.up_dofs] = new.ravel()[self.up_dofs]
         return out.reshape(-1, 3), 1
+
+    def extrapolate(
+        self, sol: Solution, q: np.ndarray, dt: float | None = None, *, wrench=None
+    ) -> Solution:
+        """The first-order state at motion q from a solution with a tangent, without solving.
+
+        Free displacements u_f + (du_f/dq) (q - sol.q), upper endplate moved rigidly to q,
+        wrench W + K (q - sol.q) (or ``wrench``, a better prediction); the fields (stresses)
+        are evaluated at that displacement with the committed history over ``dt`` (sol should
+        be the committed solution). Costs one element evaluation, no factorisation;
+        ``newton_iterations`` is 0.
+        """
+        if sol.sensitivity is None:
+            raise InputError("extrapolate: the solution has no tangent (solve with tangent=True)")
+        q = _motion(q)
+        dq = q - sol.q
+        u = sol.u.ravel().copy()
+        u[self.free] += sol.sensitivity @ dq
+        u = u.reshape(-1, 3)
+        u[self.upper] = self.rigid_displacement(q, self.mesh.nodes[self.upper])
+        alpha, _, _ = viscoelastic.coefficients(self.prony, dt)
+        s_hist = viscoelastic.history_stress(self.prony, dt, self.state.history, self.state.s_prev)
+        fields = element.evaluate(
+            u.ravel()[self.pattern.edof].reshape(-1, 8, 3),
+            self.geometry,
+            self.params,
+            alpha=alpha,
+            s_hist=s_hist,
+            tangent=False,
+            forces=False,
+        )
+        w = sol.wrench + sol.tangent @ dq if wrench is None else np.asarray(wrench, float)
+        return dataclasses.replace(
+            sol, q=q, wrench=w, u=u, newton_iterations=0, substeps=0, dt=dt, fields=fields
+        )
+
+    def relaxation_rate(self, sol: Solution) -> np.ndarray:
+        """Wrench rate [N/s, N m/s] per Prony term, slave held at sol.q, shape (terms, 6).
+
+        At fixed strain the history stresses relax, dH_i/dt = -H_i / tau_i; the rate of the
+        internal forces they integrate to is re-equilibrated through the stiffness of ``sol``
+        (free nodes move, the slave does not). ``sol`` must be the committed solution and
+        carry a tangent. Held for a time s, term i changes the wrench by
+        rate_i tau_i (1 - exp(-s / tau_i)).
+        """
+        m = len(self.prony.tau)
+        if m == 0 or sol.predictor is None or sol.dt is None:
+            return np.zeros((m, 6))
+        kff, kfu = sol.predictor
+        ne = len(self.mesh.hexes)
+        g = self.geometry.grad.reshape(-1, 8, 3)
+        b0 = element.strain_displacement(sol.fields.F.reshape(-1, 3, 3), g)
+        w = self.geometry.wdet.reshape(-1, 1)
+        out = np.zeros((m, 6))
+        for i, tau in enumerate(self.prony.tau):  # Prony terms (one or a few)
+            rate = -self.state.history[i].reshape(-1, 6) / tau
+            r = assemble.vector(self.pattern, element.integrate(b0, rate * w, ne))
+            x = self._linear(kff, r[self.free])
+            out[i] = self._wrench(sol.q, r[self.up_dofs] - kfu.T @ x)
+        return out
 
     def _wrench(self, q: np.ndarray, r_up: np.ndarray) -> np.ndarray:
         f = r_up.reshape(-1, 3)
@@ -244,8 +319,7 @@ class Disc:
         dg[:, :, :3] = np.eye(3)
         dg[:, :, 3:] = -rigid.skew(arm) @ rigid.tangent_map(q[3:])
         dg = dg.reshape(-1, 6)
-        factor = self._factor(ev[2])
-        x = factor(kfu @ dg)
+        x = self.factors.solve(ev[2], kfu @ dg)  # a block: exact, new factor
         df = (kuu @ dg - kfu.T @ x).reshape(nu, 3, 6)
         f = ev[1].reshape(-1, 3)
         dforce = -df.sum(axis=0)
@@ -253,10 +327,11 @@ class Disc:
         dmoment[:, 3:] -= np.einsum("aij,ajk->ik", rigid.skew(f), rigid.skew(arm)) @ (
             rigid.tangent_map(q[3:])
         )
-        return np.vstack([dforce, dmoment]), (factor, kfu)
+        return np.vstack([dforce, dmoment]), (ev[2], kfu), -x
 
-    def _factor(self, k):
-        return linsolve.factorize(k, self.backend)
+    def _linear(self, k, b):
+        """K^-1 b through the reused factorisation (CG to 1e-8 relative, or a new factor)."""
+        return self.factors.solve(k, b, rtol=1e-8)
 
     def solve_load(
         self,

@@ -44,6 +44,11 @@ class Params:
         fibre_fraction: rebar volume fraction in the element, shape (e,) (0 = no fibre).
         fibre_modulus: fibre (rebar) Young's modulus [Pa], shape (e,).
         fibre_dir: unit fibre direction in the reference configuration, shape (e, 3).
+        fibre_curve: tabulated fibre law of each element, an index into ``fibre_curves``, shape
+            (e,); negative (or None for all elements) = the linear law of ``fibre_modulus``.
+        fibre_scale: factor on the tabulated law (radial stiffness gradient), shape (e,);
+            the smeared nominal stress is fibre_fraction x fibre_scale x sigma(eps).
+        fibre_curves: the tabulated laws (material.FibreCurve).
     """
 
     c10: np.ndarray
@@ -53,18 +58,39 @@ class Params:
     fibre_fraction: np.ndarray
     fibre_modulus: np.ndarray
     fibre_dir: np.ndarray
+    fibre_curve: np.ndarray | None = None
+    fibre_scale: np.ndarray | None = None
+    fibre_curves: tuple[material.FibreCurve, ...] = ()
 
     @property
     def fibre_k(self) -> np.ndarray:
         """Smeared fibre stiffness = volume fraction x modulus [Pa], shape (e,)."""
         return self.fibre_fraction * self.fibre_modulus
 
+    @property
+    def tabulated(self) -> np.ndarray:
+        """True for the elements whose fibres follow a tabulated law, shape (e,)."""
+        if self.fibre_curve is None:
+            return np.zeros(len(self.fibre_fraction), bool)
+        return self.fibre_curve >= 0
+
+    def fibre_stress(self, stretch: np.ndarray) -> np.ndarray:
+        """Nominal stress of the fibre itself (not smeared) at fibre stretches (e, g) [Pa]."""
+        eps = stretch - 1.0
+        out = np.where(eps > 0, self.fibre_modulus[:, None] * eps, 0.0)
+        tab = self.tabulated
+        for c, law in enumerate(self.fibre_curves):
+            sel = np.flatnonzero(tab & (self.fibre_curve == c))
+            sig, _ = material.curve_stress(eps[sel].ravel(), law)
+            out[sel] = self.fibre_scale[sel, None] * sig.reshape(len(sel), -1)
+        return np.where(self.fibre_fraction[:, None] > 0, out, 0.0)
+
 
 @dataclasses.dataclass(frozen=True)
 class Result:
     """Kernel output: forces (e, 24), tangents (e, 24, 24) or None, and Gauss-point fields."""
 
-    force: np.ndarray
+    force: np.ndarray | None
     tangent: np.ndarray | None
     F: np.ndarray  # (e, 8, 3, 3)
     S: np.ndarray  # second Piola-Kirchhoff stress without the volumetric part, Voigt (e, 8, 6)
@@ -104,6 +130,7 @@ def evaluate(
     alpha: float = 1.0,
     s_hist: np.ndarray | None = None,
     tangent: bool = True,
+    forces: bool = True,
 ) -> Result:
     """Internal nodal forces and stiffness of every element.
 
@@ -114,6 +141,8 @@ def evaluate(
         alpha: algorithmic viscoelastic factor multiplying the isochoric stress and tangent.
         s_hist: viscoelastic history stress added to the isochoric stress [Pa], (e, 8, 6).
         tangent: also compute the element stiffness matrices.
+        forces: compute the nodal forces (False with tangent False: the Gauss-point fields
+            only, for stress output; ``force`` is then None).
 
     Returns:
         The kernel result.
@@ -128,38 +157,62 @@ def evaluate(
         bad = int(np.flatnonzero(~(det > 0.0))[0] // 8)
         raise ElementFailure(bad, f"det F = {det[8 * bad : 8 * bad + 8].min():.3e} <= 0")
     c = material.right_cauchy_green(f)
-    s_iso, d = material.isochoric_mooney_rivlin(c, _per_gp(prm.c10), _per_gp(prm.c01))
+    s_iso, d = material.isochoric_mooney_rivlin(
+        c, _per_gp(prm.c10), _per_gp(prm.c01), tangent=tangent
+    )
     s = alpha * s_iso
-    d *= alpha
+    if tangent:
+        d *= alpha
     if s_hist is not None:
         s = s + s_hist.reshape(-1, 6)
-    s_f, d_f, lam = material.fibre_tension(c, _per_gp(prm.fibre_dir), _per_gp(prm.fibre_k))
+    a0 = _per_gp(prm.fibre_dir)
+    tab = prm.tabulated
+    if tab.any():
+        k_lin = _per_gp(np.where(tab, 0.0, prm.fibre_k))
+        s_f, d_f, lam = material.tabulated_fibre_tension(
+            c,
+            a0,
+            _per_gp(prm.fibre_fraction * prm.fibre_scale),
+            _per_gp(prm.fibre_curve),
+            prm.fibre_curves,
+        )
+        if k_lin.any():
+            s_l, d_l, _ = material.fibre_tension(c, a0, k_lin)
+            s_f, d_f = s_f + s_l, d_f + d_l
+    else:
+        s_f, d_f, lam = material.fibre_tension(c, a0, _per_gp(prm.fibre_k))
     s = s + s_f
-    d += d_f
-    j, dj, d2j = material.volume_derivatives(c)
+    if tangent:
+        d += d_f
+    j, dj, d2j = material.volume_derivatives(c, tangent=tangent)
     w = geo.wdet.reshape(-1)
     jbar = (w * j).reshape(ne, 8).sum(axis=1) / geo.volume
     du = prm.kappa * (jbar - 1.0) - prm.p0
     dup = _per_gp(du)
+    r = lambda x: x.reshape(ne, 8, *x.shape[1:])  # noqa: E731
+    if not (forces or tangent):
+        if not np.all(np.isfinite(s)):
+            bad = int(np.flatnonzero(~np.isfinite(s).all(axis=1))[0] // 8)
+            raise ElementFailure(bad, "non-finite stress")
+        return Result(None, None, r(f), r(s), r(s_iso), du, r(lam), jbar)
     g = geo.grad.reshape(-1, 8, 3)
     b0 = strain_displacement(f, g)
     s_tot = s + dup[:, None] * dj
-    fe = _integrate(b0, s_tot * w[:, None], ne)
+    fe = integrate(b0, s_tot * w[:, None], ne)
     ke = None
     if tangent:
         d += dup[:, None, None] * d2j
         ke = _stiffness(d * w[:, None, None], b0, material.tensor(s_tot) * w[:, None, None], g)
-        gv = _integrate(b0, dj * w[:, None], ne)
+        gv = integrate(b0, dj * w[:, None], ne)
         ke += (prm.kappa / geo.volume)[:, None, None] * gv[:, :, None] * gv[:, None, :]
     if not np.all(np.isfinite(fe)):
         bad = int(np.flatnonzero(~np.isfinite(fe).all(axis=1))[0])
         raise ElementFailure(bad, "non-finite internal force")
-    r = lambda x: x.reshape(ne, 8, *x.shape[1:])  # noqa: E731
     return Result(fe, ke, r(f), r(s), r(s_iso), du, r(lam), jbar)
 
 
-def _integrate(b0: np.ndarray, sw: np.ndarray, ne: int) -> np.ndarray:
-    """Sum over the Gauss points of B0^T s, shape (e, 24)."""
+def integrate(b0: np.ndarray, sw: np.ndarray, ne: int) -> np.ndarray:
+    """Sum over the Gauss points of B0^T s, shape (e, 24), from B0 (e*8, 6, 24), s w (e*8, 6)."""
     return (sw.reshape(ne, 1, 48) @ b0.reshape(ne, 48, 24))[:, 0]
 
 

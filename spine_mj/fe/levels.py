@@ -8,11 +8,15 @@ from importlib import resources
 import numpy as np
 
 from spine_mj.errors import InputError
-from spine_mj.fe import disc, element, mesh, params, viscoelastic
+from spine_mj.fe import disc, element, material, mesh, params, viscoelastic
 from spine_mj.units import DEG, KPA, MM, MPA
 
 LEVELS_FILE = "fe_disc_levels.csv"
 MATERIALS_FILE = "fe_materials.toml"
+FIBRE_CURVES_FILE = "fe_fibre_curves.csv"
+FIBRE_REGIONS = ("anterior", "lateral", "posterior")
+"""Circumferential annulus regions with their own tabulated fibre law (fe_fibre_curves.csv)."""
+FIBRE_LAWS = ("linear", "tabulated")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -25,6 +29,8 @@ class Level:
     anterior_height: float
     posterior_height: float
     nucleus_area_ratio: float
+    centre_height: float | None = None
+    """Height at the disc centre [m] (domed upper endplate); None = flat (wedge) endplates."""
 
     @property
     def lumbar(self) -> bool:
@@ -49,6 +55,7 @@ def levels() -> dict[str, Level]:
                     float(row["anterior_height_mm"]) * MM,
                     float(row["posterior_height_mm"]) * MM,
                     float(row["nucleus_area_ratio_1"]),
+                    float(row["centre_height_mm"]) * MM if row.get("centre_height_mm") else None,
                 )
             except (KeyError, ValueError) as exc:
                 raise InputError(f"{LEVELS_FILE} row {i}: bad or missing field ({exc})") from exc
@@ -69,13 +76,89 @@ def materials() -> dict:
         return tomllib.load(fh)
 
 
-def disc_params(m: mesh.Mesh, table: dict | None = None, *, prepressure: float = 0.0):
+def fibre_curves(name: str = FIBRE_CURVES_FILE) -> dict[str, material.FibreCurve]:
+    """The tabulated fibre laws of every annulus region (stress converted to Pa).
+
+    Args:
+        name: file name in spine_mj/data (columns region, strain_1, stress_MPa, source).
+
+    Raises:
+        InputError: unknown region, bad number, negative strain or stress, a curve that is not
+            monotone or does not start at zero stress, or a region without a curve (the message
+            names the file, row and field).
+    """
+    rows: dict[str, list[tuple[int, float, float]]] = {}
+    with _data(name).open() as fh:
+        for i, row in enumerate(csv.DictReader(fh), start=2):
+            region = row.get("region")
+            if region not in FIBRE_REGIONS:
+                raise InputError(
+                    f"{name} row {i} field region: {region!r}: expected one of {FIBRE_REGIONS}"
+                )
+            vals = []
+            for key in ("strain_1", "stress_MPa"):
+                try:
+                    v = float(row[key])
+                except (KeyError, TypeError, ValueError) as exc:
+                    raise InputError(f"{name} row {i} field {key}: bad or missing ({exc})") from exc
+                if not np.isfinite(v) or v < 0:
+                    raise InputError(f"{name} row {i} field {key} = {v!r}: expected >= 0")
+                vals.append(v)
+            prev = rows.setdefault(region, [])
+            if prev and not vals[0] > prev[-1][1]:
+                raise InputError(
+                    f"{name} row {i} field strain_1 = {vals[0]!r}: expected > {prev[-1][1]!r} "
+                    f"(strictly increasing within region {region!r})"
+                )
+            if prev and vals[1] < prev[-1][2]:
+                raise InputError(
+                    f"{name} row {i} field stress_MPa = {vals[1]!r}: expected >= "
+                    f"{prev[-1][2]!r} (non-decreasing, monotone curve of region {region!r})"
+                )
+            if not prev and vals[1] != 0:
+                raise InputError(
+                    f"{name} row {i} field stress_MPa = {vals[1]!r}: the first point of region "
+                    f"{region!r} must have zero stress (end of the slack region)"
+                )
+            prev.append((i, vals[0], vals[1]))
+    out = {}
+    for region in FIBRE_REGIONS:
+        pts = rows.get(region, [])
+        if len(pts) < 2:
+            raise InputError(f"{name}: region {region!r} needs at least 2 rows, found {len(pts)}")
+        _, x, y = np.array(pts).T
+        out[region] = material.pchip_curve(x, y * MPA)
+    return out
+
+
+def fibre_regions(m: mesh.Mesh, fb: dict) -> np.ndarray:
+    """Annulus region of every element by the angle of its centroid about the disc centre.
+
+    phi = atan2(y, x) (x anterior): |phi| <= anterior_limit_deg -> 0 (anterior),
+    |phi| >= posterior_limit_deg -> 2 (posterior), else 1 (lateral); indices into FIBRE_REGIONS.
+    """
+    lo, hi = fb["anterior_limit_deg"], fb["posterior_limit_deg"]
+    if not 0 < lo < hi < 180:
+        raise InputError(
+            f"{MATERIALS_FILE} [fibres] anterior_limit_deg = {lo!r}, posterior_limit_deg = "
+            f"{hi!r}: expected 0 < anterior < posterior < 180"
+        )
+    c = m.nodes[m.hexes].mean(axis=1)
+    phi = np.abs(np.degrees(np.arctan2(c[:, 1], c[:, 0])))
+    return np.where(phi <= lo, 0, np.where(phi >= hi, 2, 1))
+
+
+def disc_params(
+    m: mesh.Mesh, table: dict | None = None, *, prepressure: float = 0.0, cervical: bool = False
+):
     """Per-element constants of a disc mesh: nucleus, annulus + lamella fibres, endplates.
 
     Args:
         m: a mesh from :func:`spine_mj.fe.mesh.disc_mesh`.
         table: material tables (default: fe_materials.toml).
         prepressure: nucleus pre-pressure [Pa].
+        cervical: a cervical disc (fibre volume fraction [fibres] cervical_volume_fraction_1
+            where given).
 
     Returns:
         element.Params.
@@ -94,12 +177,36 @@ def disc_params(m: mesh.Mesh, table: dict | None = None, *, prepressure: float =
     nuc, plate = m.element_sets["nucleus"], m.element_sets.get("endplate", np.zeros(0, int))
     c10[nuc], c01[nuc], kappa[nuc], p0[nuc] = n_c10, n_c01, n_k, prepressure
     c10[plate], c01[plate], kappa[plate] = e_c10, e_c01, e_k
-    frac, modulus, direction = _fibres(m, fb)
-    return element.Params(c10, c01, kappa, p0, frac, modulus, direction)
+    if cervical and "cervical_volume_fraction_1" in fb:
+        fb = dict(fb, volume_fraction_1=fb["cervical_volume_fraction_1"])
+    frac, modulus, direction, ratio = _fibres(m, fb)
+    law = fb.get("law", "linear")
+    if law not in FIBRE_LAWS:
+        raise InputError(f"{MATERIALS_FILE} [fibres] law = {law!r}: expected one of {FIBRE_LAWS}")
+    if law == "linear":
+        return element.Params(c10, c01, kappa, p0, frac, modulus, direction)
+    curves = fibre_curves(fb.get("curves_file", FIBRE_CURVES_FILE))
+    region = np.where(frac > 0, fibre_regions(m, fb), -1)
+    return element.Params(
+        c10,
+        c01,
+        kappa,
+        p0,
+        frac,
+        modulus,
+        direction,
+        fibre_curve=region,
+        fibre_scale=ratio,
+        fibre_curves=tuple(curves[r] for r in FIBRE_REGIONS),
+    )
 
 
 def _fibres(m: mesh.Mesh, fb: dict):
-    """Rebar volume fraction, modulus and direction of every element (zero outside lamellae)."""
+    """Rebar volume fraction, modulus, direction and radial stiffness factor of every element.
+
+    Zero outside the lamellae; the factor runs linearly from inner_to_outer_ratio_1 (innermost
+    lamella) to 1 (outermost) and scales the linear modulus or the tabulated law.
+    """
     for key in ("outer_modulus_MPa", "volume_fraction_1", "spacing_mm"):
         if not fb[key] > 0:
             raise InputError(f"{MATERIALS_FILE} [fibres] {key} = {fb[key]!r}: expected > 0")
@@ -108,7 +215,7 @@ def _fibres(m: mesh.Mesh, fb: dict):
     if not 0 < fb["inner_to_outer_ratio_1"] <= 1:
         raise InputError(f"{MATERIALS_FILE} [fibres] inner_to_outer_ratio_1: expected in (0, 1]")
     ne = len(m.hexes)
-    frac, modulus = np.zeros(ne), np.zeros(ne)
+    frac, modulus, factor = np.zeros(ne), np.zeros(ne), np.zeros(ne)
     direction = m.circumferential.copy()
     lam = sorted((k for k in m.element_sets if k.startswith("lamella_")), key=lambda s: int(s[8:]))
     n = len(lam)
@@ -117,11 +224,12 @@ def _fibres(m: mesh.Mesh, fb: dict):
         s = k / max(n - 1, 1)  # 0 innermost, 1 outermost
         ratio = fb["inner_to_outer_ratio_1"] + (1 - fb["inner_to_outer_ratio_1"]) * s
         modulus[e] = ratio * fb["outer_modulus_MPa"] * MPA
+        factor[e] = ratio
         beta = (fb["inner_angle_deg"] + (fb["outer_angle_deg"] - fb["inner_angle_deg"]) * s) * DEG
         frac[e] = fb["volume_fraction_1"]
         sign = 1.0 if k % 2 == 0 else -1.0
         direction[e] = np.cos(beta) * m.circumferential[e] + sign * np.sin(beta) * np.eye(3)[2]
-    return frac, modulus, direction
+    return frac, modulus, direction, factor
 
 
 def prony(table: dict | None = None) -> viscoelastic.Prony:
@@ -166,8 +274,9 @@ def build(
         refinement=refinement,
         shape=shape,
         endplate_thickness=thick,
+        centre_height=lv.centre_height,
     )
-    prm = disc_params(m, t)
+    prm = disc_params(m, t, cervical=not lv.lumbar)
     d = disc.Disc(m, prm, prony=prony(t) if viscous else viscoelastic.NONE, backend=backend)
     return pressurize(d, prepressure) if prepressure else d
 

@@ -81,3 +81,67 @@ def factorize(k: sp.csr_matrix, backend: str = "superlu") -> Solve:
         raise InputError(f"linear solver backend {backend!r} is not installed") from exc
     except RuntimeError as exc:  # SuperLU: "Factor is exactly singular"
         raise NumericalError(f"stiffness factorisation failed ({backend}): {exc}") from exc
+
+
+class ReusedFactor:
+    """Solves K x = b with the factorisation of an earlier, nearby K as a CG preconditioner.
+
+    Between nearby Newton iterates and nearby coupled solves the stiffness changes little, so
+    conjugate gradients preconditioned with the stored factor converge in a few iterations at
+    the cost of a few triangular solves, where a new factorisation costs far more. When CG does
+    not reach ``rtol`` within ``max_iter`` iterations the factor is renewed for this K (every
+    answer meets ``rtol``); when it needed more than half of them, the next call renews it
+    first. K must be symmetric positive definite for CG; an indefinite K fails CG and gets an
+    exact factorisation.
+
+    Attributes:
+        factorizations: factorisations made so far.
+        krylov_iterations: CG iterations made so far.
+    """
+
+    def __init__(self, backend: str = "superlu", *, max_iter: int = 20):
+        self.backend, self.max_iter = backend, max_iter
+        self.factorizations = 0
+        self.krylov_iterations = 0
+        self._solve: Solve | None = None
+        self._n = -1
+        self._stale = True
+
+    def renew(self, k: sp.csr_matrix) -> None:
+        """Factorise K now and keep the factor."""
+        self._solve = factorize(k, self.backend)
+        self._n, self._stale = k.shape[0], False
+        self.factorizations += 1
+
+    def solve(self, k: sp.csr_matrix, b: np.ndarray, rtol: float = 1e-8) -> np.ndarray:
+        """Solution x, |K x - b| <= rtol |b|, of b (n,); exact for a block b (n, m).
+
+        A block of right-hand sides (the six columns of a condensed tangent) is solved with a
+        new factorisation of K, which then serves the following calls as preconditioner.
+        """
+        if self._stale or self._n != k.shape[0]:
+            self.renew(k)
+            return self._solve(b)
+        x = self._cg(k, b, rtol) if b.ndim == 1 else None
+        if x is None:
+            self.renew(k)
+            return self._solve(b)
+        return x
+
+    def _cg(self, k: sp.csr_matrix, b: np.ndarray, rtol: float) -> np.ndarray | None:
+        """Preconditioned CG for one right-hand side (None if it does not converge)."""
+        n = k.shape[0]
+        m = spla.LinearOperator((n, n), matvec=self._solve, dtype=float)
+        count = [0]
+
+        def tick(_x):
+            count[0] += 1
+
+        x, info = spla.cg(
+            k, b, x0=self._solve(b), rtol=rtol, atol=0.0, maxiter=self.max_iter, M=m, callback=tick
+        )
+        self.krylov_iterations += count[0]
+        if info != 0 or not np.all(np.isfinite(x)):
+            return None
+        self._stale = count[0] > self.max_iter // 2
+        return x

@@ -205,6 +205,7 @@ def disc_mesh(
     shape: str = "kidney",
     concavity: float = 0.12,
     endplate_thickness: float = 0.0,
+    centre_height: float | None = None,
 ) -> Mesh:
     """Parametric intervertebral disc: kidney (or elliptic) section, nucleus, lamellae, wedge.
 
@@ -212,6 +213,10 @@ def disc_mesh(
     by sqrt(nucleus_area_ratio), so the nucleus/disc area ratio is as given; the annulus between
     them is split into ``n_lamellae`` rings of equal radial fraction. The upper endplate is the
     plane through the anterior and posterior heights (a wedge); the lower endplate is z = 0.
+    With ``centre_height`` the upper endplate is domed (a concave vertebral endplate): the wedge
+    plane plus (centre_height - h_mid) (1 - rho^2), rho = 0 at the centre and 1 on the contour, so
+    the rim heights are kept and the height at the centre is centre_height (h_mid = the mean of
+    the anterior and posterior heights).
 
     Args:
         width: lateral width (y) [m].
@@ -226,9 +231,11 @@ def disc_mesh(
         concavity: depth of the posterior concavity as a fraction of the local radius.
         endplate_thickness: if > 0, one extra element layer of this thickness [m] at the bottom
             and at the top (cartilage endplates, set ``endplate``) inside the disc height.
+        centre_height: height at the disc centre [m] (None: flat, = h_mid); >= h_mid.
 
     Returns:
-        The mesh with sets ``nucleus``, ``annulus``, ``lamella_0`` (innermost) ... ``lamella_7``
+        The mesh (``height`` = the height at the centre) with sets ``nucleus``, ``annulus``,
+        ``lamella_0`` (innermost) ... ``lamella_7``
         and ``endplate`` (empty without endplates).
     """
     _positive(
@@ -249,6 +256,14 @@ def disc_mesh(
     quads = _oriented(xy, quads)
     h_mid = 0.5 * (anterior_height + posterior_height)
     z_top = h_mid + (anterior_height - posterior_height) * xy[:, 0] / depth
+    h_centre = h_mid
+    if centre_height is not None:
+        if not (np.isfinite(centre_height) and centre_height >= h_mid):
+            raise InputError(
+                f"centre_height = {centre_height!r} m: expected >= the mean rim height {h_mid!r} m"
+            )
+        h_centre = float(centre_height)
+        z_top = z_top + (h_centre - h_mid) * (1.0 - np.sum(xy_u**2, axis=1))
     te = endplate_thickness / min(anterior_height, posterior_height)
     if not 0.0 <= te < 0.25:
         raise InputError(
@@ -271,7 +286,9 @@ def disc_mesh(
     for k in range(n_lamellae):
         sets[f"lamella_{k}"] = np.flatnonzero((ring3 == k + 1) & ~plate)
     circ = _contour_tangent(nodes, hexes)
-    return Mesh(nodes, hexes, h_mid, {"lower_endplate": lower, "upper_endplate": upper}, sets, circ)
+    return Mesh(
+        nodes, hexes, h_centre, {"lower_endplate": lower, "upper_endplate": upper}, sets, circ
+    )
 
 
 def _contour_tangent(nodes: np.ndarray, hexes: np.ndarray) -> np.ndarray:

@@ -36,6 +36,9 @@ class Tolerances:
 Evaluate = Callable[[np.ndarray, bool], tuple[np.ndarray, np.ndarray, sp.csr_matrix | None, object]]
 """u_free -> (r_free, r_prescribed, K_ff or None, kernel data)."""
 
+Linear = Callable[[sp.csr_matrix, np.ndarray], np.ndarray]
+"""(K, r) -> K^-1 r."""
+
 
 def solve(
     evaluate: Evaluate,
@@ -43,9 +46,13 @@ def solve(
     tol: Tolerances,
     *,
     backend: str = "superlu",
+    linear: Linear | None = None,
     load_step: str = "1/1",
 ) -> tuple[np.ndarray, tuple, int]:
     """Solve r_free(u) = 0 from u0.
+
+    ``linear(K, r)`` solves the Newton system (default: a new ``backend`` factorisation at
+    every iteration; :class:`spine_mj.fe.linsolve.ReusedFactor` reuses one while it works).
 
     Returns:
         (u, last evaluation (r_f, r_u, K_ff, data) at u, number of Newton iterations).
@@ -68,7 +75,7 @@ def solve(
             return u, ev, it - 1
         if it == 1 and norm <= 0.01 * limit:
             return u, ev, 0
-        du = -linsolve.factorize(ev[2], backend)(ev[0])
+        du = -(linear(ev[2], ev[0]) if linear else linsolve.factorize(ev[2], backend)(ev[0]))
         u, ev, norm, du = _line_search(evaluate, u, du, norm, load_step)
         if not np.isfinite(norm):
             raise SolverError("non-finite residual", load_step=load_step, element=-1, residual=norm)

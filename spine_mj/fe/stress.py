@@ -18,7 +18,8 @@ class ElementStress:
         von_mises: von Mises equivalent stress, shape (e,).
         principal: principal stresses, descending, shape (e, 3).
         pressure: hydrostatic pressure -tr(sigma)/3, shape (e,).
-        fibre_stress: rebar stress E_f (lambda - 1) in tension (0 if slack or no fibre), (e,).
+        fibre_stress: nominal fibre stress, E_f (lambda - 1) or the tabulated law, in tension
+            (0 if slack or no fibre), (e,).
         fibre_stretch: mean fibre stretch, shape (e,).
     """
 
@@ -50,8 +51,7 @@ def element_stress(fields: Result, prm: Params) -> ElementStress:
     """Element stress summary of a solution's kernel fields."""
     sig = cauchy(fields).mean(axis=1)
     lam = fields.stretch
-    fibre = np.where(lam > 1, prm.fibre_modulus[:, None] * (lam - 1), 0.0).mean(axis=1)
-    fibre = np.where(prm.fibre_fraction > 0, fibre, 0.0)
+    fibre = prm.fibre_stress(lam).mean(axis=1)
     return ElementStress(
         sig,
         von_mises(sig),

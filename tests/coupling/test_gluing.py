@@ -166,3 +166,33 @@ def test_coupled_runs_are_reproducible_bit_for_bit():
     a = run(FeDiscs(m, ["D"], [Tangent(LinearDisc(K))]), m, displaced(m), 100)
     b = run(FeDiscs(m, ["D"], [Tangent(LinearDisc(K))]), m, displaced(m), 100)
     np.testing.assert_array_equal(a, b)
+
+
+def test_the_tangent_scheme_predicts_the_relaxation_of_a_held_fe_disc():
+    from spine_mj.fe import levels
+
+    disc = levels.build("C5-C6", n_layers=4)
+    s = Tangent(disc)
+    q = np.array([0, 0, -1e-5, 0, 0.01, 0])
+    s.accept(q, 2e-3)  # beyond the motion scale: a (viscoelastic) solve at t = 2 ms
+    assert s.t_ref == 2e-3 and np.any(s.rates != 0)
+    held = disc.solve_motion(q, 3e-3).wrench  # the FE, slave held 3 ms longer
+    without = s.solution.wrench
+    error = np.linalg.norm(s.predict(q, 5e-3) - held)
+    assert error < 0.05 * np.linalg.norm(without - held)
+
+
+def test_the_tangent_scheme_extrapolates_the_fe_state_at_records():
+    from spine_mj.fe import levels
+
+    disc = levels.build("C5-C6", n_layers=4)
+    s = Tangent(disc)
+    q = np.array([0, 0, -1e-5, 0, 0.01, 0])
+    s.accept(q, 2e-3)
+    solves = s.counters.solves
+    near = s.current(q + 1e-7, 2.02e-3)  # within a quarter of the motion scale: the solve itself
+    assert near is s.solution
+    far = q + np.array([0, 0, 0, 0, 0.4 * s.scale.rotation_rad, 0])
+    state = s.current(far, 2.04e-3)  # inside the check interval
+    assert s.counters.solves == solves and state.newton_iterations == 0
+    np.testing.assert_allclose(state.wrench, s.predict(far, 2.04e-3))

@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -97,8 +99,8 @@ def test_repeated_solves_without_commit_do_not_change_history():
     d = _cylinder(prony=prony)
     q = np.array([0, 0, 0, 0, 0, 1e-4])
     a = d.solve_motion(q, dt=1e-2)
-    b = d.solve_motion(q, dt=1e-2)
-    assert np.array_equal(a.wrench, b.wrench)
+    b = d.solve_motion(q, dt=1e-2)  # the reused factorisation: equal to the solver tolerance
+    np.testing.assert_allclose(a.wrench, b.wrench, rtol=1e-6, atol=1e-6 * np.abs(a.wrench).max())
     assert np.all(d.state.history == 0)
     d.commit(a)
     assert np.any(d.state.history != 0)
@@ -156,7 +158,15 @@ def test_endplate_layers_stiffen_compression_and_nucleus_pressure_is_positive():
     assert np.all(st.principal[:, 0] >= st.principal[:, 2])
 
 
-def test_prepressure_loads_the_endplates_at_rest():
+def test_prepressure_loads_the_endplates_at_rest(monkeypatch):
+    # the bound below needs taut hoop fibres and flat endplates: the tabulated fibres are slack
+    # below 0.4-3 % strain, and a domed endplate makes the annulus (thicker inside than at the
+    # rim) a wedge pushed outwards, so the endplate force may exceed p A; linear rebar, flat
+    flat = dataclasses.replace(levels.level("C5-C6"), centre_height=None)
+    monkeypatch.setattr(levels, "level", lambda name: flat)
+    table = levels.materials()
+    table["fibres"]["law"] = "linear"
+    monkeypatch.setattr(levels, "materials", lambda: table)
     d = levels.build("C5-C6", viscous=False, n_layers=4, prepressure=70e3)
     sol = d.solve_motion(np.zeros(6))
     assert d.nucleus_pressure(sol) == pytest.approx(70e3, rel=2e-3)
@@ -177,3 +187,45 @@ def test_commit_reuses_the_converged_factorisation_as_predictor():
     assert warm.newton_iterations <= 2 < fresh.newton_iterations
     d.state = d.initial_state()  # assigning the state drops the cached predictor
     assert d._predictor is None
+
+
+def _flexed_disc():
+    """A small viscoelastic C5-C6 disc ramped into flexion, each step committed."""
+    d = levels.build("C5-C6", n_layers=4)
+    d.commit(d.solve_motion(np.zeros(6)))
+    for k in range(1, 4):
+        sol = d.solve_motion(np.array([0, 0, -4e-6 * k, 0, 0.2 * k * DEG, 0]), dt=2e-3)
+        d.commit(sol)
+    return d, sol
+
+
+def test_extrapolation_is_first_order_accurate_without_solving():
+    d, sol = _flexed_disc()
+    same = d.extrapolate(sol, sol.q, 1e-9)
+    np.testing.assert_allclose(same.wrench, sol.wrench)
+    q = sol.q + np.array([1e-6, 0, -1e-6, 0.02 * DEG, 0.05 * DEG, 0])
+    ex, true = d.extrapolate(sol, q, 1e-4), d.solve_motion(q, 1e-4)
+    change = np.linalg.norm(true.wrench[3:] - sol.wrench[3:])
+    assert np.linalg.norm(ex.wrench[3:] - true.wrench[3:]) < 0.05 * change
+    vm = lambda s: d.element_stress(s).von_mises  # noqa: E731
+    assert np.abs(vm(ex) - vm(true)).max() < 0.05 * np.abs(vm(true) - vm(sol)).max()
+    assert ex.newton_iterations == 0
+
+
+def test_relaxation_rate_predicts_the_wrench_of_a_held_disc():
+    d, sol = _flexed_disc()
+    rate = d.relaxation_rate(sol)
+    assert rate.shape == (1, 6)
+    for held_s in (1e-4, 3e-3):
+        tau = d.prony.tau
+        predicted = (tau * -np.expm1(-held_s / tau)) @ rate
+        change = d.solve_motion(sol.q, held_s).wrench - sol.wrench
+        assert np.abs(change[4]) > 1e-6
+        np.testing.assert_allclose(predicted, change, rtol=0.02, atol=1e-3 * np.abs(change).max())
+
+
+def test_relaxation_rate_is_zero_without_history():
+    d = levels.build("C5-C6", n_layers=4, viscous=False)
+    sol = d.solve_motion(np.array([0, 0, 0, 0, 0.5 * DEG, 0]))
+    d.commit(sol)
+    assert d.relaxation_rate(sol).shape == (0, 6)

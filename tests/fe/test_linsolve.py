@@ -1,0 +1,92 @@
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+from spine_mj.errors import InputError
+from spine_mj.fe import linsolve
+
+
+def _spd(n=60, seed=0, shift=1.0):
+    rng = np.random.default_rng(seed)
+    a = sp.random(n, n, density=0.1, random_state=rng)
+    return (a @ a.T + shift * sp.identity(n)).tocsr()
+
+
+def test_a_nearby_matrix_reuses_the_factor_and_meets_the_tolerance():
+    k1 = _spd()
+    k2 = (k1 + 0.01 * sp.diags(np.linspace(0.5, 1.5, k1.shape[0]))).tocsr()
+    b = np.arange(1.0, k1.shape[0] + 1)
+    f = linsolve.ReusedFactor()
+    x1 = f.solve(k1, b)
+    x2 = f.solve(k2, b, rtol=1e-10)
+    assert f.factorizations == 1 and f.krylov_iterations > 0
+    assert np.linalg.norm(k1 @ x1 - b) <= 1e-8 * np.linalg.norm(b)
+    assert np.linalg.norm(k2 @ x2 - b) <= 1e-10 * np.linalg.norm(b)
+
+
+def test_a_distant_matrix_gets_a_new_factor():
+    k1, k2 = _spd(seed=0), _spd(seed=1, shift=1e-3)
+    b = np.ones(k1.shape[0])
+    f = linsolve.ReusedFactor(max_iter=3)
+    f.solve(k1, b)
+    x = f.solve(k2, b)
+    assert f.factorizations == 2
+    assert np.linalg.norm(k2 @ x - b) <= 1e-8 * np.linalg.norm(b)
+
+
+def test_a_block_of_right_hand_sides_is_solved_exactly_with_a_new_factor():
+    k = _spd()
+    b = np.random.default_rng(2).normal(size=(k.shape[0], 6))
+    f = linsolve.ReusedFactor()
+    f.solve(k, b[:, 0])
+    x = f.solve(k, b)
+    assert f.factorizations == 2
+    np.testing.assert_allclose(k @ x, b, atol=1e-10 * np.abs(b).max())
+
+
+def test_unknown_backend_is_refused():
+    with pytest.raises(InputError, match="backend"):
+        linsolve.ReusedFactor("nope").solve(_spd(), np.ones(60))
+
+
+class _FakePardisoSolver:
+    """Stands in for pypardiso.PyPardisoSolver (not installable here): SuperLU underneath."""
+
+    factorized = 0
+
+    def __init__(self, mtype):
+        assert mtype == 11
+
+    def factorize(self, a):
+        type(self).factorized += 1
+        self.lu = __import__("scipy.sparse.linalg", fromlist=["splu"]).splu(a.tocsc())
+
+    def solve(self, a, b):
+        return self.lu.solve(b)
+
+
+def test_optional_backends_are_used_when_importable(monkeypatch):
+    import sys
+    import types
+
+    pardiso = types.SimpleNamespace(PyPardisoSolver=_FakePardisoSolver)
+    cholmod = types.SimpleNamespace(
+        cholesky=lambda a: __import__("scipy.sparse.linalg", fromlist=["splu"]).splu(a).solve
+    )
+    monkeypatch.setitem(sys.modules, "pypardiso", pardiso)
+    monkeypatch.setitem(sys.modules, "sksparse", types.SimpleNamespace(cholmod=cholmod))
+    monkeypatch.setitem(sys.modules, "sksparse.cholmod", cholmod)
+    assert {"cholmod", "pardiso"} <= set(linsolve.available())
+    k, b = _spd(), np.ones(60)
+    for backend in ("pardiso", "cholmod"):
+        x = linsolve.factorize(k, backend)(b)
+        np.testing.assert_allclose(k @ x, b, atol=1e-10)
+    assert _FakePardisoSolver.factorized == 1
+
+
+def test_missing_optional_backend_is_a_clear_error(monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "pypardiso", None)  # import raises ImportError
+    with pytest.raises(InputError, match="not installed"):
+        linsolve.factorize(_spd(), "pardiso")
