@@ -1,11 +1,13 @@
 """FE-call reduction of the co-simulation: tangent scheme against the every-stage reference.
 
-Run: python benchmarks/cosim.py [--json] [--quick] [--window S]
+Run: python benchmarks/cosim.py [--json] [--quick] [--window S] [--tight]
 Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7, records every
 1 ms. The every-stage reference and the tangent scheme are compared over the reference window
 (--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
 the FE 4-5 times per 50 us step, about 90 000 solves over 0.4 s); the tangent run and the bushing
 run are timed over the whole duration. Prints the ratios of the issue (as JSON with --json).
+--tight adds a whole-duration reference within reach: the tangent scheme with a 10x tighter
+target error (0.05 %) and checks every 2 ms, against which the default run is compared too.
 """
 
 import argparse
@@ -19,9 +21,13 @@ import spine_mj as sm
 FE_LEVELS = ("C5-C6", "C6-C7")
 
 
-def run(coupling, duration, fe=True):
+def run(coupling, duration, fe=True, tight=False):
     """One cervical flexion run: result, wall time [s], FE solves and factorisations."""
     spine = sm.load("cervical", fe_discs=FE_LEVELS if fe else (), coupling=coupling)
+    if tight:
+        for scheme in spine.elements["fe_discs"].schemes:
+            scheme.target_error, scheme.check_every_s = 5e-4, 2e-3
+            scheme.interval = min(scheme.interval, scheme.check_every_s)
     start = time.perf_counter()
     result = sm.simulate(
         spine,
@@ -47,6 +53,7 @@ def main():
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--window", type=float, default=None, help="reference window [s]")
+    parser.add_argument("--tight", action="store_true", help="also a tight whole-run reference")
     args = parser.parse_args()
     window, duration = (2e-3, 0.02) if args.quick else (0.4, 0.4)
     window = min(args.window, duration) if args.window else window
@@ -71,6 +78,18 @@ def main():
         "wall_s_every_stage": round(wall_ref, 2),
         "wall_ratio_tangent_to_bushing": round(wall_tan / wall_bush, 1),
     }
+    if args.tight:
+        tight, wall_tight, solves_tight, _ = run("tangent", duration, tight=True)
+        out |= {
+            "fe_solves_tight": solves_tight,
+            "wall_s_tight": round(wall_tight, 2),
+            "max_rotation_diff_percent_vs_tight": percent_diff(
+                tight.rotation_deg(1), full.rotation_deg(1)
+            ),
+            "peak_stress_diff_percent_vs_tight": float(
+                np.max(np.abs(stress(full) / stress(tight) - 1)) * 100
+            ),
+        }
     if args.json:
         print(json.dumps(out, indent=2))
     else:

@@ -147,9 +147,9 @@ class Tangent(Scheme):
     the prediction error of a viscoelastic disc grows with the time since the solve.
 
     A check solve also happens when the check interval has passed since the last solve; its
-    relative prediction error tunes both the motion scale and the check interval: halved above
-    ``target_error``, grown by 25 % (interval: doubled) below a quarter of it, the interval
-    starting at ``first_check_s`` and bounded by ``check_every_s``. A tension-only fibre network
+    relative prediction error tunes both the motion scale and the check interval (step-size
+    control towards ``target_error``, see ``_adapt``), the interval starting at
+    ``first_check_s`` and bounded by ``check_every_s``. A tension-only fibre network
     has no single tangent at rest, so the first predictions are checked early.
     """
 
@@ -206,12 +206,11 @@ class Tangent(Scheme):
 
         The FE state (displacements, stresses) follows the same first-order prediction as the
         wrench, at the cost of one element evaluation instead of a solve. Within
-        ``record_motion`` (scaled motion) of the last solve that solve itself is returned: its
-        fields lag by at most a quarter of the re-solve motion and by the relaxation since it
-        (at most the check interval old).
+        ``record_motion`` of the last solve (motion scaled by the initial motion scale, not the
+        adapted one: 5 um, 0.03 deg) that solve itself is returned.
         """
         self.accept(q, t)
-        if self.scale.norm(q - self.q_ref) <= self.record_motion:
+        if self.initial_scale.norm(q - self.q_ref) <= self.record_motion:
             return self.solution
         start = time.perf_counter()
         out = self.disc.extrapolate(self.solution, q, t - self.t_ref, wrench=self.predict(q, t))
@@ -220,19 +219,20 @@ class Tangent(Scheme):
         return out
 
     def _adapt(self, err: float) -> None:
-        if err > self.target_error:
-            factor, interval_factor = 0.5, 0.5
-        elif err < 0.25 * self.target_error:
-            factor, interval_factor = 1.25, 2.0
-        else:
-            factor, interval_factor = 1.0, 1.0
-        self.interval = float(np.clip(self.interval * interval_factor, 1e-5, self.check_every_s))
+        """Step-size control of the motion scale and check interval from a prediction error.
+
+        The error of a first-order prediction grows about quadratically with the motion, so
+        both are scaled by 0.8 sqrt(target / error), within x0.5 .. x2 per check; the scale
+        stays within 1e-3 .. 16 times its initial value.
+        """
+        factor = float(np.clip(0.8 * np.sqrt(self.target_error / max(err, 1e-12)), 0.5, 2.0))
+        self.interval = float(np.clip(self.interval * factor, 1e-5, self.check_every_s))
         init = self.initial_scale
         t = np.clip(
-            self.scale.translation_m * factor, 1e-3 * init.translation_m, 4.0 * init.translation_m
+            self.scale.translation_m * factor, 1e-3 * init.translation_m, 16 * init.translation_m
         )
         r = np.clip(
-            self.scale.rotation_rad * factor, 1e-3 * init.rotation_rad, 4.0 * init.rotation_rad
+            self.scale.rotation_rad * factor, 1e-3 * init.rotation_rad, 16 * init.rotation_rad
         )
         self.scale = MotionScale(float(t), float(r))
 

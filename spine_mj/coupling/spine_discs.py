@@ -15,7 +15,7 @@ from spine_mj.fe import stress as fe_stress
 
 def disc_stress(disc, sol) -> dict[str, float]:
     """Peak von Mises stress and nucleus pressure [Pa] of an FE disc solution."""
-    st = fe_stress.element_stress(sol.fields, disc.params)
+    st = disc.element_stress(sol)
     return {
         "von_mises_peak_Pa": float(st.von_mises.max()),
         "nucleus_pressure_Pa": fe_stress.nucleus_pressure(st, disc.mesh, disc.geometry.volume),

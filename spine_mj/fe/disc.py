@@ -395,8 +395,17 @@ class Disc:
         return dataclasses.replace(sol, newton_iterations=total)
 
     def element_stress(self, sol: Solution) -> stress.ElementStress:
-        """Element stresses of a solution (see :mod:`spine_mj.fe.stress`)."""
-        return stress.element_stress(sol.fields, self.params)
+        """Element stresses of a solution (see :mod:`spine_mj.fe.stress`).
+
+        The stresses of the last solution asked for are kept (a record asks twice: summary and
+        drawing).
+        """
+        cached = getattr(self, "_stress", None)
+        if cached is not None and cached[0] is sol:
+            return cached[1]
+        st = stress.element_stress(sol.fields, self.params)
+        self._stress = (sol, st)
+        return st
 
     def nucleus_pressure(self, sol: Solution) -> float:
         """Volume-weighted mean nucleus pressure of a solution [Pa]."""

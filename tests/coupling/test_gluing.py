@@ -192,7 +192,8 @@ def test_the_tangent_scheme_extrapolates_the_fe_state_at_records():
     solves = s.counters.solves
     near = s.current(q + 1e-7, 2.02e-3)  # within a quarter of the motion scale: the solve itself
     assert near is s.solution
-    far = q + np.array([0, 0, 0, 0, 0.4 * s.scale.rotation_rad, 0])
+    far = q + np.array([0, 0, 0, 0, 0.3 * s.initial_scale.rotation_rad, 0])
+    assert s.scale.norm(far - q) < 1.0  # no re-solve: beyond the record tolerance only
     state = s.current(far, 2.04e-3)  # inside the check interval
     assert s.counters.solves == solves and state.newton_iterations == 0
     np.testing.assert_allclose(state.wrench, s.predict(far, 2.04e-3))
