@@ -172,6 +172,10 @@ class Tangent(Scheme):
         self.errors: list[float] = []
         self.record_motion = 0.25
 
+    def _commit(self, q, t, sol) -> None:
+        super()._commit(q, t, sol)
+        self.rates = self._rates()
+
     def _rates(self) -> np.ndarray:
         """Relaxation rates (terms, 6) of the committed solution (none without a Prony series)."""
         rate = getattr(self.disc, "relaxation_rate", None)
@@ -199,7 +203,6 @@ class Tangent(Scheme):
         self.errors.append(float(err))
         self._adapt(err)
         self._commit(q, t, sol)
-        self.rates = self._rates()
 
     def current(self, q, t):
         """Accepts the step, then extrapolates the last solve to (q, t) to first order.

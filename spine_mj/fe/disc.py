@@ -103,6 +103,7 @@ class Disc:
         )
         self.max_substeps = tol.max_substeps
         self._predictor = None
+        self._stress: tuple[Solution, stress.ElementStress] | None = None
         self.state = self.initial_state()
 
     @property
@@ -150,9 +151,14 @@ class Disc:
         return out
 
     # ---- one evaluation ---------------------------------------------------------------------
-    def _evaluator(self, u_full: np.ndarray, dt: float | None):
+    def _viscous(self, dt: float | None) -> tuple[float, np.ndarray | None]:
+        """Viscoelastic factor alpha and history stress of a step dt from the committed state."""
         alpha, _, _ = viscoelastic.coefficients(self.prony, dt)
         s_hist = viscoelastic.history_stress(self.prony, dt, self.state.history, self.state.s_prev)
+        return alpha, s_hist
+
+    def _evaluator(self, u_full: np.ndarray, dt: float | None):
+        alpha, s_hist = self._viscous(dt)
         edof = self.pattern.edof
 
         def evaluate(u_free: np.ndarray, tangent: bool):
@@ -262,8 +268,7 @@ class Disc:
         u[self.free] += sol.sensitivity @ dq
         u = u.reshape(-1, 3)
         u[self.upper] = self.rigid_displacement(q, self.mesh.nodes[self.upper])
-        alpha, _, _ = viscoelastic.coefficients(self.prony, dt)
-        s_hist = viscoelastic.history_stress(self.prony, dt, self.state.history, self.state.s_prev)
+        alpha, s_hist = self._viscous(dt)
         fields = element.evaluate(
             u.ravel()[self.pattern.edof].reshape(-1, 8, 3),
             self.geometry,
@@ -400,9 +405,8 @@ class Disc:
         The stresses of the last solution asked for are kept (a record asks twice: summary and
         drawing).
         """
-        cached = getattr(self, "_stress", None)
-        if cached is not None and cached[0] is sol:
-            return cached[1]
+        if self._stress is not None and self._stress[0] is sol:
+            return self._stress[1]
         st = stress.element_stress(sol.fields, self.params)
         self._stress = (sol, st)
         return st
