@@ -78,11 +78,35 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
+def _quaternion_outer_map() -> tuple[np.ndarray, np.ndarray]:
+    """Linear map of a rotation matrix r (9,) to 4 e e^T (16,): 4 e_i e_j = r @ A + b."""
+    a, b = np.zeros((9, 4, 4)), np.zeros((4, 4))
+    r = lambda i, j: 3 * i + j  # noqa: E731
+    b[:] = np.eye(4)  # 4 e0^2 = 1 + tr; 4 e_i^2 = 1 + 2 r_ii - tr
+    for i in range(3):
+        a[r(i, i), 0, 0] = 1.0
+        for k in range(3):
+            a[r(k, k), i + 1, i + 1] = 2.0 * (k == i) - 1.0
+    for i, (j, k) in enumerate(((2, 1), (0, 2), (1, 0))):  # 4 e0 e_i: skew part
+        a[r(j, k), 0, i + 1] = a[r(j, k), i + 1, 0] = 1.0
+        a[r(k, j), 0, i + 1] = a[r(k, j), i + 1, 0] = -1.0
+    for i, j in ((0, 1), (0, 2), (1, 2)):  # 4 e_i e_j: symmetric part
+        for m, n in ((i, j), (j, i)):
+            a[r(m, n), i + 1, j + 1] = a[r(m, n), j + 1, i + 1] = 1.0
+    return a.reshape(9, 16), b.reshape(16)
+
+
+_QUAT_A, _QUAT_B = _quaternion_outer_map()
+
+
 def euler_parameters(rot: np.ndarray) -> np.ndarray:
     """Euler parameters (e0, e1, e2, e3) of rotation matrices (paper eq 5-6, Figure 3).
 
-    The robust branch: the largest of e0^2..e3^2 is taken from the trace or a diagonal entry, the
-    others from the off-diagonal entries. The sign is chosen so that e0 >= 0.
+    The robust branch: the largest of e0^2..e3^2 is taken from the trace or a diagonal entry
+    (4 e0^2 = 1 + tr, 4 e_i^2 = 1 + 2 r_ii - tr), the others from the off-diagonal entries
+    (4 e0 e_i from the skew part, 4 e_i e_j from the symmetric part) divided by it. All sixteen
+    products 4 e_i e_j are one linear map of the matrix entries. The sign is chosen so that
+    e0 >= 0.
 
     Args:
         rot: (N, 3, 3) rotation matrices.
@@ -90,55 +114,11 @@ def euler_parameters(rot: np.ndarray) -> np.ndarray:
     Returns:
         (N, 4) unit quaternions (scalar first).
     """
-    tr = np.trace(rot, axis1=1, axis2=2)
-    diag = np.stack([rot[:, 0, 0], rot[:, 1, 1], rot[:, 2, 2]], axis=1)
-    squares = np.concatenate([(tr + 1.0)[:, None], 1.0 + 2.0 * diag - tr[:, None]], axis=1) / 4.0
-    k = np.argmax(squares, axis=1)
-    big = np.sqrt(np.maximum(squares[np.arange(len(k)), k], 0.0))
-    s = 1.0 / (4.0 * big)
-    r = rot
-    candidates = np.stack(
-        [
-            np.stack(
-                [
-                    big,
-                    (r[:, 2, 1] - r[:, 1, 2]) * s,
-                    (r[:, 0, 2] - r[:, 2, 0]) * s,
-                    (r[:, 1, 0] - r[:, 0, 1]) * s,
-                ],
-                axis=1,
-            ),
-            np.stack(
-                [
-                    (r[:, 2, 1] - r[:, 1, 2]) * s,
-                    big,
-                    (r[:, 0, 1] + r[:, 1, 0]) * s,
-                    (r[:, 0, 2] + r[:, 2, 0]) * s,
-                ],
-                axis=1,
-            ),
-            np.stack(
-                [
-                    (r[:, 0, 2] - r[:, 2, 0]) * s,
-                    (r[:, 0, 1] + r[:, 1, 0]) * s,
-                    big,
-                    (r[:, 1, 2] + r[:, 2, 1]) * s,
-                ],
-                axis=1,
-            ),
-            np.stack(
-                [
-                    (r[:, 1, 0] - r[:, 0, 1]) * s,
-                    (r[:, 0, 2] + r[:, 2, 0]) * s,
-                    (r[:, 1, 2] + r[:, 2, 1]) * s,
-                    big,
-                ],
-                axis=1,
-            ),
-        ],
-        axis=1,
-    )
-    e = candidates[np.arange(len(k)), k]
+    n = len(rot)
+    q = (rot.reshape(n, 9) @ _QUAT_A + _QUAT_B).reshape(n, 4, 4)
+    k = np.argmax(np.diagonal(q, axis1=1, axis2=2), axis=1)
+    row = q[np.arange(n), k]  # 4 e_k e_j
+    e = row / (2.0 * np.sqrt(np.maximum(row[np.arange(n), k], 1e-300)))[:, None]
     return e * np.where(e[:, :1] < 0.0, -1.0, 1.0)
 
 

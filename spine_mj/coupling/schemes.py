@@ -140,7 +140,14 @@ class EveryStage(Scheme):
 
 
 class Tangent(Scheme):
-    """W(q, t) = W_ref + K_ref (q - q_ref) + relaxation; re-solve when the scaled motion reaches 1.
+    """W(q, t) = W_ref + K_eff (q - q_ref) + relaxation; re-solve when the scaled motion reaches 1.
+
+    K_eff = K_ref + c/2 (K_ref - K_prev) adds the curvature seen between the last two solves:
+    with D = q_ref - q_prev, the change of tangent is the second derivative of the wrench along
+    D, so for a motion dq = c D the prediction is exact to second order (c = <D, dq> / <D, D>
+    in the initial motion scale, within -2 .. 2; c = -1 returns the previous wrench of a
+    quadratic response exactly). The FE state at records follows the same correction of the
+    sensitivity du/dq.
 
     The relaxation term is the wrench the FE's Prony history releases while the slave is held,
     sum_i rate_i tau_i (1 - exp(-(t - t_ref) / tau_i)) (``Disc.relaxation_rate``): without it
@@ -171,10 +178,33 @@ class Tangent(Scheme):
         self.interval = min(first_check_s, check_every_s)
         self.errors: list[float] = []
         self.record_motion = 0.25
+        self.previous = None
+        """(q, tangent, sensitivity) of the solve before the last one, or None."""
 
     def _commit(self, q, t, sol) -> None:
+        sens = getattr(self.solution, "sensitivity", None)
+        self.previous = (self.q_ref, self.solution.tangent, sens)
         super()._commit(q, t, sol)
         self.rates = self._rates()
+
+    def _curvature(self, dq: np.ndarray) -> float:
+        """Half of c, the multiple of the last solve-to-solve motion D that dq repeats (0: none)."""
+        if self.previous is None:
+            return 0.0
+        w = 1.0 / np.repeat([self.initial_scale.translation_m, self.initial_scale.rotation_rad], 3)
+        d = (self.q_ref - self.previous[0]) * w
+        dd = float(d @ d)
+        if dd < 1e-6:  # the last two solves at (nearly) the same motion: no curvature seen
+            return 0.0
+        return 0.5 * float(np.clip(d @ (dq * w) / dd, -2.0, 2.0))
+
+    def _effective(self, dq: np.ndarray, index: int, current: np.ndarray | None):
+        """The tangent (index 1) or sensitivity (2) plus c/2 times its change since the previous."""
+        half_c = self._curvature(dq)
+        old = None if self.previous is None else self.previous[index]
+        if half_c == 0.0 or old is None or current is None or old.shape != current.shape:
+            return current
+        return current + half_c * (current - old)
 
     def _rates(self) -> np.ndarray:
         """Relaxation rates (terms, 6) of the committed solution (none without a Prony series)."""
@@ -187,7 +217,8 @@ class Tangent(Scheme):
         return out
 
     def predict(self, q, t):  # noqa: D102
-        w = self.solution.wrench + self.solution.tangent @ (q - self.q_ref)
+        dq = q - self.q_ref
+        w = self.solution.wrench + self._effective(dq, 1, self.solution.tangent) @ dq
         if len(self.rates) and t > self.t_ref:
             tau = self.disc.prony.tau
             w = w + (tau * -np.expm1(-(t - self.t_ref) / tau)) @ self.rates
@@ -216,7 +247,10 @@ class Tangent(Scheme):
         if self.initial_scale.norm(q - self.q_ref) <= self.record_motion:
             return self.solution
         start = time.perf_counter()
-        out = self.disc.extrapolate(self.solution, q, t - self.t_ref, wrench=self.predict(q, t))
+        sens = self._effective(q - self.q_ref, 2, self.solution.sensitivity)
+        out = self.disc.extrapolate(
+            self.solution, q, t - self.t_ref, wrench=self.predict(q, t), sensitivity=sens
+        )
         self.counters.extrapolations += 1
         self.counters.wall_s += time.perf_counter() - start
         return out

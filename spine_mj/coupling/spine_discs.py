@@ -11,6 +11,13 @@ from spine_mj.coupling.schemes import SCHEMES
 from spine_mj.errors import InputError
 from spine_mj.fe import levels as fe_levels
 from spine_mj.fe import stress as fe_stress
+from spine_mj.fe.disc import Tolerances
+
+COUPLED_TOLERANCES = Tolerances(force_rtol=1e-5, disp_rtol=1e-5)
+"""Newton tolerances of co-simulated discs: residual 1e-5 of the reaction, last displacement
+update 1e-5 of the disc height. Ten and a hundred times looser than the validation defaults,
+still far below the 5e-3 prediction error the tangent scheme accepts; one Newton iteration
+fewer in most coupled solves."""
 
 
 def disc_stress(disc, sol) -> dict[str, float]:
@@ -45,7 +52,10 @@ def bind_fe_discs(
         )
     if coupling not in SCHEMES:
         raise InputError(f"coupling: expected one of {', '.join(SCHEMES)}, got {coupling!r}")
-    discs = [fe_levels.build(lv, refinement=refinement, viscous=viscous) for lv in levels]
+    discs = [
+        fe_levels.build(lv, refinement=refinement, viscous=viscous, tol=COUPLED_TOLERANCES)
+        for lv in levels
+    ]
     pairs = SitePairs.bind(model, levels)
     p1 = np.array([[0.0, 0.0, d.mesh.height] for d in discs])
     offset = p1 - pairs.neutral_offset

@@ -250,22 +250,29 @@ class Disc:
         return out.reshape(-1, 3), 1
 
     def extrapolate(
-        self, sol: Solution, q: np.ndarray, dt: float | None = None, *, wrench=None
+        self,
+        sol: Solution,
+        q: np.ndarray,
+        dt: float | None = None,
+        *,
+        wrench=None,
+        sensitivity=None,
     ) -> Solution:
         """The first-order state at motion q from a solution with a tangent, without solving.
 
         Free displacements u_f + (du_f/dq) (q - sol.q), upper endplate moved rigidly to q,
         wrench W + K (q - sol.q) (or ``wrench``, a better prediction); the fields (stresses)
         are evaluated at that displacement with the committed history over ``dt`` (sol should
-        be the committed solution). Costs one element evaluation, no factorisation;
-        ``newton_iterations`` is 0.
+        be the committed solution); ``sensitivity`` replaces du_f/dq (a corrected one, shape
+        (free DOFs, 6)). Costs one element evaluation, no factorisation; ``newton_iterations``
+        is 0.
         """
         if sol.sensitivity is None:
             raise InputError("extrapolate: the solution has no tangent (solve with tangent=True)")
         q = _motion(q)
         dq = q - sol.q
         u = sol.u.ravel().copy()
-        u[self.free] += sol.sensitivity @ dq
+        u[self.free] += (sol.sensitivity if sensitivity is None else sensitivity) @ dq
         u = u.reshape(-1, 3)
         u[self.upper] = self.rigid_displacement(q, self.mesh.nodes[self.upper])
         alpha, s_hist = self._viscous(dt)
@@ -298,12 +305,12 @@ class Disc:
         kff, kfu = sol.predictor
         ne = len(self.mesh.hexes)
         g = self.geometry.grad.reshape(-1, 8, 3)
-        b0 = element.strain_displacement(sol.fields.F.reshape(-1, 3, 3), g)
+        f = sol.fields.F.reshape(-1, 3, 3)
         w = self.geometry.wdet.reshape(-1, 1)
         out = np.zeros((m, 6))
         for i, tau in enumerate(self.prony.tau):  # Prony terms (one or a few)
             rate = -self.state.history[i].reshape(-1, 6) / tau
-            r = assemble.vector(self.pattern, element.integrate(b0, rate * w, ne))
+            r = assemble.vector(self.pattern, element.nodal_forces(f, rate * w, g, ne))
             x = self._linear(kff, r[self.free])
             out[i] = self._wrench(sol.q, r[self.up_dofs] - kfu.T @ x)
         return out
@@ -324,7 +331,7 @@ class Disc:
         dg[:, :, :3] = np.eye(3)
         dg[:, :, 3:] = -rigid.skew(arm) @ rigid.tangent_map(q[3:])
         dg = dg.reshape(-1, 6)
-        x = self.factors.solve(ev[2], kfu @ dg)  # a block: exact, new factor
+        x = self.factors.solve(ev[2], kfu @ dg)  # six columns, CG on the reused factor
         df = (kuu @ dg - kfu.T @ x).reshape(nu, 3, 6)
         f = ev[1].reshape(-1, 3)
         dforce = -df.sum(axis=0)

@@ -113,13 +113,30 @@ def strain_displacement(F: np.ndarray, g: np.ndarray) -> np.ndarray:
     """B0 with dE (engineering Voigt) = B0 du_e, shape (P, 6, 24), from F (P,3,3), G (P,8,3).
 
     Row v = (I, J): B0[v, 3a + k] = F_kI G_aJ + F_kJ G_aI (the second term only if I != J).
+    The result is C-contiguous (the stiffness products reshape it without copying).
     """
     iv, jv = material.IV, material.JV
-    fi, fj = F[:, :, iv].transpose(0, 2, 1), F[:, :, jv].transpose(0, 2, 1)  # (P, 6, 3)
-    gi, gj = g[:, :, iv].transpose(0, 2, 1), g[:, :, jv].transpose(0, 2, 1)  # (P, 6, 8)
-    b = gj[:, :, :, None] * fi[:, :, None, :]
-    b[:, 3:] += gi[:, 3:, :, None] * fj[:, 3:, None, :]
+    fi, fj = F[:, :, iv].transpose(0, 2, 1), F[:, :, jv[3:]].transpose(0, 2, 1)  # (P, 6|3, 3)
+    gi, gj = g[:, :, iv[3:]].transpose(0, 2, 1), g[:, :, jv].transpose(0, 2, 1)  # (P, 6|3, 8)
+    b = np.einsum("pva,pvk->pvak", gj, fi)
+    b[:, 3:] += np.einsum("pva,pvk->pvak", gi, fj)
     return b.reshape(len(F), 6, 24)
+
+
+def nodal_forces(F: np.ndarray, sw: np.ndarray, g: np.ndarray, ne: int) -> np.ndarray:
+    """B0^T s summed over the Gauss points, shape (e, 24), without forming B0.
+
+    B0^T s = (F S)_kJ G_aJ for node a and direction k: the first Piola-Kirchhoff stress F S
+    (here weighted) contracted with the shape-function gradients.
+
+    Args:
+        F: deformation gradients (P, 3, 3), P = 8 e.
+        sw: Voigt stress-like quantity times the Gauss weight (P, 6).
+        g: reference shape-function gradients (P, 8, 3).
+        ne: number of elements e.
+    """
+    pk = F @ material.tensor(sw)
+    return (g @ pk.transpose(0, 2, 1)).reshape(ne, 8, 24).sum(axis=1)
 
 
 def evaluate(
@@ -196,24 +213,19 @@ def evaluate(
             raise ElementFailure(bad, "non-finite stress")
         return Result(None, None, r(f), r(s), r(s_iso), du, r(lam), jbar)
     g = geo.grad.reshape(-1, 8, 3)
-    b0 = strain_displacement(f, g)
     s_tot = s + dup[:, None] * dj
-    fe = integrate(b0, s_tot * w[:, None], ne)
+    fe = nodal_forces(f, s_tot * w[:, None], g, ne)
     ke = None
     if tangent:
+        b0 = strain_displacement(f, g)
         d += dup[:, None, None] * d2j
         ke = _stiffness(d * w[:, None, None], b0, material.tensor(s_tot) * w[:, None, None], g)
-        gv = integrate(b0, dj * w[:, None], ne)
+        gv = nodal_forces(f, dj * w[:, None], g, ne)
         ke += (prm.kappa / geo.volume)[:, None, None] * gv[:, :, None] * gv[:, None, :]
     if not np.all(np.isfinite(fe)):
         bad = int(np.flatnonzero(~np.isfinite(fe).all(axis=1))[0])
         raise ElementFailure(bad, "non-finite internal force")
     return Result(fe, ke, r(f), r(s), r(s_iso), du, r(lam), jbar)
-
-
-def integrate(b0: np.ndarray, sw: np.ndarray, ne: int) -> np.ndarray:
-    """Sum over the Gauss points of B0^T s, shape (e, 24), from B0 (e*8, 6, 24), s w (e*8, 6)."""
-    return (sw.reshape(ne, 1, 48) @ b0.reshape(ne, 48, 24))[:, 0]
 
 
 def _stiffness(dw: np.ndarray, b0: np.ndarray, sw: np.ndarray, g: np.ndarray) -> np.ndarray:

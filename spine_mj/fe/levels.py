@@ -248,6 +248,7 @@ def build(
     viscous: bool = True,
     shape: str = "kidney",
     backend: str = "superlu",
+    tol: disc.Tolerances | None = None,
 ) -> disc.Disc:
     """A ready FE disc of a named level (mesh, materials, Prony series).
 
@@ -260,6 +261,7 @@ def build(
         viscous: use the Prony series (otherwise purely hyperelastic).
         shape: ``kidney`` or ``ellipse``.
         backend: sparse factorisation backend.
+        tol: Newton tolerances (default ``disc.Tolerances()``).
     """
     lv = level(name)
     t = materials()
@@ -277,7 +279,13 @@ def build(
         centre_height=lv.centre_height,
     )
     prm = disc_params(m, t, cervical=not lv.lumbar)
-    d = disc.Disc(m, prm, prony=prony(t) if viscous else viscoelastic.NONE, backend=backend)
+    d = disc.Disc(
+        m,
+        prm,
+        prony=prony(t) if viscous else viscoelastic.NONE,
+        backend=backend,
+        tol=tol or disc.Tolerances(),
+    )
     return pressurize(d, prepressure) if prepressure else d
 
 

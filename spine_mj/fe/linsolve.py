@@ -91,8 +91,9 @@ class ReusedFactor:
     the cost of a few triangular solves, where a new factorisation costs far more. When CG does
     not reach ``rtol`` within ``max_iter`` iterations the factor is renewed for this K (every
     answer meets ``rtol``); when it needed more than half of them, the next call renews it
-    first. K must be symmetric positive definite for CG; an indefinite K fails CG and gets an
-    exact factorisation.
+    first. A block of right-hand sides runs one CG per column, preconditioned together.
+    K must be symmetric positive definite for CG; an indefinite K fails CG and gets an exact
+    factorisation.
 
     Attributes:
         factorizations: factorisations made so far.
@@ -114,18 +115,53 @@ class ReusedFactor:
         self.factorizations += 1
 
     def solve(self, k: sp.csr_matrix, b: np.ndarray, rtol: float = 1e-8) -> np.ndarray:
-        """Solution x, |K x - b| <= rtol |b|, of b (n,); exact for a block b (n, m).
+        """Solution x, |K x - b| <= rtol |b| (per column), of b (n,) or a block b (n, m).
 
-        A block of right-hand sides (the six columns of a condensed tangent) is solved with a
-        new factorisation of K, which then serves the following calls as preconditioner.
+        A block (the six columns of a condensed tangent) runs one CG per column, all columns
+        preconditioned together with one block triangular solve per iteration.
         """
         if self._stale or self._n != k.shape[0]:
             self.renew(k)
-            return self._solve(b)
-        x = self._cg(k, b, rtol) if b.ndim == 1 else None
+            return self._apply(b)
+        x = self._cg(k, b, rtol) if b.ndim == 1 else self._block_cg(k, b, rtol)
         if x is None:
             self.renew(k)
-            return self._solve(b)
+            return self._apply(b)
+        return x
+
+    def _apply(self, b: np.ndarray) -> np.ndarray:
+        """The stored factor's solve; a block in column-major order (twice as fast in SuperLU)."""
+        return self._solve(np.asfortranarray(b) if b.ndim == 2 else b)
+
+    def _block_cg(self, k: sp.csr_matrix, b: np.ndarray, rtol: float) -> np.ndarray | None:
+        """Preconditioned CG for every column of b (n, m) at once (None if any fails)."""
+        target = rtol * np.linalg.norm(b, axis=0)
+        x = self._apply(b)
+        r = b - k @ x
+        active = np.linalg.norm(r, axis=0) > target
+        z = self._apply(r)
+        p, rz = z.copy(), np.einsum("ij,ij->j", r, z)
+        for it in range(1, self.max_iter + 1):
+            if not active.any() and np.all(np.isfinite(x)):
+                self.krylov_iterations += it - 1
+                self._stale = it - 1 > self.max_iter // 2
+                return x
+            ap = k @ p
+            pap = np.einsum("ij,ij->j", p, ap)
+            if np.any(pap[active] <= 0.0):  # not positive definite
+                return None
+            alpha = np.where(active, rz / np.where(active, pap, 1.0), 0.0)
+            x += alpha * p
+            r -= alpha * ap
+            active &= np.linalg.norm(r, axis=0) > target
+            z = self._apply(r)
+            rz_new = np.einsum("ij,ij->j", r, z)
+            beta = np.where(active, rz_new / np.where(rz != 0.0, rz, 1.0), 0.0)
+            p, rz = z + beta * p, rz_new
+        self.krylov_iterations += self.max_iter
+        if active.any() or not np.all(np.isfinite(x)):
+            return None
+        self._stale = True
         return x
 
     def _cg(self, k: sp.csr_matrix, b: np.ndarray, rtol: float) -> np.ndarray | None:

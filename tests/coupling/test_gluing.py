@@ -161,6 +161,42 @@ def test_the_tangent_scheme_is_exact_for_a_linear_disc():
     assert s.errors[-1] < 1e-12 and disc.solves == 2
 
 
+class QuadraticDisc:
+    """Test double: W = -K q - (q . A q) v, tangent -K - 2 v (A q)^T."""
+
+    def __init__(self, k, a, v):
+        self.k, self.a, self.v, self.solves = k, a, v, 0
+
+    def wrench(self, q):
+        return -self.k @ q - (q @ self.a @ q) * self.v
+
+    def solve_motion(self, q, dt=None, *, tangent=True):
+        self.solves += 1
+        q = np.array(q)
+        tan = -self.k - 2 * np.outer(self.v, self.a @ q)
+        return types.SimpleNamespace(q=q, wrench=self.wrench(q), tangent=tan)
+
+    def commit(self, sol):
+        pass
+
+
+def test_the_tangent_scheme_adds_the_curvature_between_its_last_two_solves():
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(6, 6))
+    disc = QuadraticDisc(K, 1e6 * (a + a.T), rng.normal(size=6))
+    s = Tangent(disc)
+    d = np.array([2e-5, -1e-5, 1e-5, 2e-3, 1e-3, -1e-3])  # one motion scale
+    s.accept(d, 1e-3)
+    s.accept(2 * d, 2e-3)
+    assert disc.solves == 3
+    for c in (1.0, -1.0, 0.5):  # along the last solve-to-solve motion: exact
+        q = 2 * d + c * d
+        np.testing.assert_allclose(s.predict(q, 2e-3), disc.wrench(q), rtol=1e-10, atol=1e-12)
+    q = 3 * d
+    first_order = s.solution.wrench + s.solution.tangent @ d
+    assert np.linalg.norm(first_order - disc.wrench(q)) > 1e-3 * np.linalg.norm(disc.wrench(q))
+
+
 def test_coupled_runs_are_reproducible_bit_for_bit():
     m = model()
     a = run(FeDiscs(m, ["D"], [Tangent(LinearDisc(K))]), m, displaced(m), 100)

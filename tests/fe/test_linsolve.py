@@ -34,14 +34,28 @@ def test_a_distant_matrix_gets_a_new_factor():
     assert np.linalg.norm(k2 @ x - b) <= 1e-8 * np.linalg.norm(b)
 
 
-def test_a_block_of_right_hand_sides_is_solved_exactly_with_a_new_factor():
-    k = _spd()
-    b = np.random.default_rng(2).normal(size=(k.shape[0], 6))
+def test_a_block_of_right_hand_sides_reuses_the_factor_column_by_column():
+    k1 = _spd()
+    k2 = (k1 + 0.01 * sp.diags(np.linspace(0.5, 1.5, k1.shape[0]))).tocsr()
+    b = np.random.default_rng(2).normal(size=(k1.shape[0], 6))
+    b[:, 3] = 0.0  # a zero column is solved too (x = 0)
     f = linsolve.ReusedFactor()
-    f.solve(k, b[:, 0])
-    x = f.solve(k, b)
+    f.solve(k1, b[:, 0])
+    x = f.solve(k2, b, rtol=1e-10)
+    assert f.factorizations == 1 and f.krylov_iterations > 0
+    residual = np.linalg.norm(k2 @ x - b, axis=0)
+    assert np.all(residual <= 1e-10 * np.linalg.norm(b, axis=0))
+    assert np.all(x[:, 3] == 0.0)
+
+
+def test_a_block_for_a_distant_matrix_gets_a_new_factor():
+    k1, k2 = _spd(seed=0), _spd(seed=1, shift=1e-3)
+    b = np.random.default_rng(3).normal(size=(k1.shape[0], 6))
+    f = linsolve.ReusedFactor(max_iter=3)
+    f.solve(k1, b[:, 0])
+    x = f.solve(k2, b)
     assert f.factorizations == 2
-    np.testing.assert_allclose(k @ x, b, atol=1e-10 * np.abs(b).max())
+    np.testing.assert_allclose(k2 @ x, b, atol=1e-10 * np.abs(b).max())
 
 
 def test_unknown_backend_is_refused():
