@@ -157,8 +157,9 @@ def disc_params(
         m: a mesh from :func:`spine_mj.fe.mesh.disc_mesh`.
         table: material tables (default: fe_materials.toml).
         prepressure: nucleus pre-pressure [Pa].
-        cervical: a cervical disc (fibre volume fraction [fibres] cervical_volume_fraction_1
-            where given).
+        cervical: a cervical disc: the [annulus] and [nucleus] entries cervical_<key> replace
+            <key>, and the fibre volume fraction is [fibres] cervical_volume_fraction_1, where
+            given.
 
     Returns:
         element.Params.
@@ -166,6 +167,8 @@ def disc_params(
     t = materials() if table is None else table
     ne = len(m.hexes)
     an, nu_, fb, ep = t["annulus"], t["nucleus"], t["fibres"], t["endplate"]
+    if cervical:
+        an, nu_ = _cervical(an), _cervical(nu_)
     a_c10, a_c01 = an["c10_MPa"] * MPA, an["c01_MPa"] * MPA
     a_k = 2 * (a_c10 + a_c01) / (1 - 2 * an["poisson_1"])
     n_c10, n_c01, n_k = nu_["c10_MPa"] * MPA, nu_["c01_MPa"] * MPA, nu_["bulk_modulus_MPa"] * MPA
@@ -199,6 +202,15 @@ def disc_params(
         fibre_scale=ratio,
         fibre_curves=tuple(curves[r] for r in FIBRE_REGIONS),
     )
+
+
+def _cervical(tab: dict) -> dict:
+    """A material table with every ``cervical_<key>`` entry in place of ``<key>``."""
+    out = dict(tab)
+    for key, value in tab.items():
+        if key.startswith("cervical_") and key[len("cervical_") :] in tab:
+            out[key[len("cervical_") :]] = value
+    return out
 
 
 def _fibres(m: mesh.Mesh, fb: dict):

@@ -97,7 +97,7 @@ def test_disc_params_fibres_and_bad_constants():
     z1 = prm.fibre_dir[m.element_sets["lamella_1"], 2]
     assert np.all(z0 > 0) and np.all(z1 < 0)  # alternating +- theta
     assert np.degrees(np.arcsin(-prm.fibre_dir[m.element_sets["lamella_7"], 2])) == pytest.approx(
-        24.0
+        levels.materials()["fibres"]["outer_angle_deg"]
     )
     table = levels.materials()
     table["annulus"]["c01_MPa"] = -0.1
@@ -107,3 +107,17 @@ def test_disc_params_fibres_and_bad_constants():
     table["nucleus"]["bulk_modulus_MPa"] = 0.0
     with pytest.raises(InputError, match="nucleus: bulk"):
         levels.disc_params(m, table)
+
+
+def test_disc_params_cervical_constants():
+    m = levels.build("C5-C6", viscous=False).mesh
+    t = levels.materials()
+    an, nu_ = t["annulus"], t["nucleus"]
+    lumbar = levels.disc_params(m, t)
+    cervical = levels.disc_params(m, t, cervical=True)
+    ann, nuc = m.element_sets["annulus"], m.element_sets["nucleus"]
+    assert np.allclose(lumbar.c10[ann], an["c10_MPa"] * 1e6)
+    assert np.allclose(cervical.c10[ann], an["cervical_c10_MPa"] * 1e6)
+    assert np.allclose(cervical.c01[ann], an["cervical_c01_MPa"] * 1e6)
+    assert np.allclose(lumbar.kappa[nuc], nu_["bulk_modulus_MPa"] * 1e6)
+    assert np.allclose(cervical.kappa[nuc], nu_["cervical_bulk_modulus_MPa"] * 1e6)
