@@ -6,8 +6,9 @@ Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7,
 (--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
 the FE 4-5 times per 50 us step, about 90 000 solves over 0.4 s); the tangent run and the bushing
 run are timed over the whole duration. Prints the ratios of the issue (as JSON with --json).
---tight adds a whole-duration reference within reach: the tangent scheme with a 10x tighter
-target error (0.05 %) and checks every 2 ms, against which the default run is compared too.
+--tight adds a whole-duration reference within reach: the tangent scheme with a 3x tighter
+target error (0.05 %, the default is 0.15 %) and checks every 2 ms, against which the default
+run is compared too.
 """
 
 import argparse

@@ -169,7 +169,7 @@ class Tangent(Scheme):
         scale: MotionScale = MotionScale(),  # noqa: B008
         check_every_s: float = 2e-2,
         first_check_s: float = 2.5e-4,
-        target_error: float = 5e-3,
+        target_error: float = 1.5e-3,
     ):
         super().__init__(disc, tangent=True)
         self.rates = self._rates()

@@ -35,7 +35,7 @@ class Solution:
             the slave (upper) body, master frame, shape (6,).
         tangent: d(wrench)/dq, shape (6, 6), or None if not requested.
         u: nodal displacements [m], shape (n, 3).
-        newton_iterations: Newton iterations (factorisations) summed over substeps.
+        newton_iterations: iterations (Newton and chord) summed over substeps.
         substeps: number of load substeps used.
         dt: the time step [s] (None = quasi-static).
         fields: element kernel output at the solution (stresses, stretches, pressure).
@@ -102,7 +102,7 @@ class Disc:
             tol.max_iter,
         )
         self.max_substeps = tol.max_substeps
-        self._predictor = None
+        self._predictor = self._sensitivity = None
         self._stress: tuple[Solution, stress.ElementStress] | None = None
         self.state = self.initial_state()
 
@@ -115,17 +115,17 @@ class Disc:
     def backend(self, value: str) -> None:
         self._backend = value
         self.factors = linsolve.ReusedFactor(value)
-        self._predictor = None
+        self._predictor = self._sensitivity = None
 
     @property
     def state(self) -> State:
-        """The accepted state (set by commit; assigning it drops the cached predictor)."""
+        """The accepted state (set by commit; assigning it drops the cached predictors)."""
         return self._state
 
     @state.setter
     def state(self, value: State) -> None:
         self._state = value
-        self._predictor = None
+        self._predictor = self._sensitivity = None
 
     def initial_state(self) -> State:
         """The undeformed, unloaded state with zero history."""
@@ -208,6 +208,7 @@ class Disc:
         u, q_prev, iterations = u0, q0, 0
         for k in range(1, n_sub + 1):
             q_k = q0 + (q - q0) * k / n_sub
+            chord = self._chord(u)
             u, it = self._predict_linear(u, q_prev, q_k, dt)
             evaluate = self._evaluator(u.ravel(), dt)
             u_free, ev, it2 = newton.solve(
@@ -215,6 +216,7 @@ class Disc:
                 u.ravel()[self.free],
                 self._tol,
                 linear=self._linear,
+                chord=chord,
                 load_step=f"{k}/{n_sub}",
             )
             u = u.ravel().copy()
@@ -225,11 +227,30 @@ class Disc:
         k6, pred, sens = self._tangent(q, ev) if tangent else (None, None, None)
         return Solution(q, w, k6, u, iterations, n_sub, dt, ev[3][0], pred, sens)
 
+    def _chord(self, u) -> newton.Chord:
+        """Chord operator of a solve from u: the committed K_ff if u is the committed state.
+
+        K_ff of the committed solve (the consistent tangent there) is solved to 1e-3 by CG on
+        the reused factor; otherwise the stored factor itself serves.
+        """
+        if self._predictor is not None and u is self.state.u:
+            kff = self._predictor[0]
+            return lambda r: self.factors.solve(kff, r, rtol=1e-3)
+        return self.factors.chord
+
     def _predict_linear(self, u, q_old, q_new, dt):
-        """Consistent predictor: u_f -= K_ff^-1 (r_f + K_fu du_u) at the start state."""
+        """Consistent predictor: u_f -= K_ff^-1 (r_f + K_fu du_u) at the start state.
+
+        From the committed state of a solve with a tangent this is u_f + (du_f/dq) dq, its
+        sensitivity (r_f = 0 there).
+        """
         if np.array_equal(q_old, q_new):
             return u, 0
         new = self._predict(u, q_old, q_new)
+        if self._sensitivity is not None and u is self.state.u:
+            out = new.ravel().copy()  # first order from the committed solve: no linear solve
+            out[self.free] = u.ravel()[self.free] + self._sensitivity @ (q_new - q_old)
+            return out.reshape(-1, 3), 0
         if self._predictor is not None and u is self.state.u:
             kff, kfu = self._predictor  # the committed state is converged: r_f = 0
             out = new.ravel().copy()
@@ -428,7 +449,8 @@ class Disc:
         s_new = sol.fields.S_iso
         h = viscoelastic.update(self.prony, sol.dt, self.state.history, self.state.s_prev, s_new)
         self.state = State(sol.u.copy(), sol.q.copy(), h, s_new.copy())
-        self._predictor = sol.predictor  # after the setter, which clears it
+        self._predictor = sol.predictor  # after the setter, which clears them
+        self._sensitivity = sol.sensitivity
 
 
 def _motion(q, name: str = "q") -> np.ndarray:

@@ -102,7 +102,7 @@ class Result:
 
 def deformation_gradient(u_e: np.ndarray, geo: Geometry) -> np.ndarray:
     """F at every Gauss point, shape (e, 8, 3, 3), from nodal displacements u_e (e, 8, 3)."""
-    return np.eye(3) + np.einsum("eai,egaJ->egiJ", u_e, geo.grad)
+    return np.eye(3) + np.matmul(u_e.transpose(0, 2, 1)[:, None], geo.grad)
 
 
 def _per_gp(x: np.ndarray) -> np.ndarray:
@@ -192,12 +192,14 @@ def evaluate(
             _per_gp(prm.fibre_fraction * prm.fibre_scale),
             _per_gp(prm.fibre_curve),
             prm.fibre_curves,
+            tangent=tangent,
         )
         if k_lin.any():
-            s_l, d_l, _ = material.fibre_tension(c, a0, k_lin)
-            s_f, d_f = s_f + s_l, d_f + d_l
+            s_l, d_l, _ = material.fibre_tension(c, a0, k_lin, tangent=tangent)
+            s_f = s_f + s_l
+            d_f = d_f + d_l if tangent else None
     else:
-        s_f, d_f, lam = material.fibre_tension(c, a0, _per_gp(prm.fibre_k))
+        s_f, d_f, lam = material.fibre_tension(c, a0, _per_gp(prm.fibre_k), tangent=tangent)
     s = s + s_f
     if tangent:
         d += d_f

@@ -129,6 +129,15 @@ class ReusedFactor:
             return self._apply(b)
         return x
 
+    def chord(self, r: np.ndarray) -> np.ndarray | None:
+        """K_old^-1 r with the stored factor as it is (None if there is none for this size).
+
+        For chord (modified Newton) iterations; the factor's K may be any earlier one.
+        """
+        if self._solve is None or len(r) != self._n:
+            return None
+        return self._apply(r)
+
     def _apply(self, b: np.ndarray) -> np.ndarray:
         """The stored factor's solve; a block in column-major order (twice as fast in SuperLU)."""
         return self._solve(np.asfortranarray(b) if b.ndim == 2 else b)

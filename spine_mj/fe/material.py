@@ -30,7 +30,7 @@ def tensor(v: np.ndarray) -> np.ndarray:
 
 def right_cauchy_green(F: np.ndarray) -> np.ndarray:
     """C = F^T F as (P, 6) from F (P, 3, 3)."""
-    return np.einsum("pki,pkj->pij", F, F)[:, IV, JV]
+    return (F.transpose(0, 2, 1) @ F)[:, IV, JV]
 
 
 def det3(F: np.ndarray) -> np.ndarray:
@@ -127,21 +127,23 @@ def fibre_stretch(C: np.ndarray, a0: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 
 def _fibre_from_nominal(
-    aa: np.ndarray, lam: np.ndarray, p: np.ndarray, dp: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
+    aa: np.ndarray, lam: np.ndarray, p: np.ndarray, dp: np.ndarray, tangent: bool = True
+) -> tuple[np.ndarray, np.ndarray | None]:
     """S and D of a fibre energy W(lambda) from its nominal stress P = dW/dlambda and dP/dlambda.
 
     dW/dI4 = P / (2 lambda), d2W/dI4^2 = (lambda dP - P) / (4 lambda^3); S = 2 dW/dI4 A and
     D = 4 d2W/dI4^2 A x A.
     """
     dw = 0.5 * p / lam
+    if not tangent:
+        return 2 * dw[:, None] * aa, None
     d2w = 0.25 * (lam * dp - p) / lam**3
     return 2 * dw[:, None] * aa, 4 * d2w[:, None, None] * _outer(aa, aa)
 
 
 def fibre_tension(
-    C: np.ndarray, a0: np.ndarray, stiffness: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    C: np.ndarray, a0: np.ndarray, stiffness: np.ndarray, *, tangent: bool = True
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """Tension-only linear fibre (rebar) smeared over the volume.
 
     Energy per reference volume W = k/2 (lambda - 1)^2 for lambda > 1, else 0, where
@@ -151,6 +153,7 @@ def fibre_tension(
         C: right Cauchy-Green tensor, shape (P, 6).
         a0: unit fibre direction in the reference configuration, shape (P, 3).
         stiffness: k [Pa], shape (P,).
+        tangent: also return D (else None).
 
     Returns:
         (S, D, stretch) with shapes (P, 6), (P, 6, 6), (P,).
@@ -159,7 +162,7 @@ def fibre_tension(
     taut = lam > 1.0
     p = np.where(taut, stiffness * (lam - 1.0), 0.0)
     dp = np.where(taut, stiffness, 0.0)
-    s, d = _fibre_from_nominal(aa, lam, p, dp)
+    s, d = _fibre_from_nominal(aa, lam, p, dp, tangent)
     return s, d, lam
 
 
@@ -257,7 +260,9 @@ def tabulated_fibre_tension(
     scale: np.ndarray,
     curve: np.ndarray,
     curves: tuple[FibreCurve, ...],
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    *,
+    tangent: bool = True,
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """Tension-only fibres with tabulated stress-strain laws, smeared over the volume.
 
     Nominal smeared stress dW/dlambda = scale x sigma_c(lambda - 1) with the law c = curve[p] of
@@ -269,6 +274,7 @@ def tabulated_fibre_tension(
         scale: smeared fraction [-], shape (P,) (0 = no fibre).
         curve: index into ``curves`` of every point, shape (P,) (negative = no fibre).
         curves: the laws.
+        tangent: also return D (else None).
 
     Returns:
         (S, D, stretch) with shapes (P, 6), (P, 6, 6), (P,).
@@ -280,7 +286,7 @@ def tabulated_fibre_tension(
         if len(sel):
             sig, dsig = curve_stress(lam[sel] - 1.0, law)
             p[sel], dp[sel] = scale[sel] * sig, scale[sel] * dsig
-    s, d = _fibre_from_nominal(aa, lam, p, dp)
+    s, d = _fibre_from_nominal(aa, lam, p, dp, tangent)
     return s, d, lam
 
 

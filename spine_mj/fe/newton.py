@@ -40,6 +40,10 @@ Linear = Callable[[sp.csr_matrix, np.ndarray], np.ndarray]
 """(K, r) -> K^-1 r."""
 
 
+Chord = Callable[[np.ndarray], np.ndarray | None]
+"""r -> an approximate K^-1 r with a stored factorisation of an earlier K (None: none stored)."""
+
+
 def solve(
     evaluate: Evaluate,
     u0: np.ndarray,
@@ -47,34 +51,39 @@ def solve(
     *,
     backend: str = "superlu",
     linear: Linear | None = None,
+    chord: Chord | None = None,
     load_step: str = "1/1",
 ) -> tuple[np.ndarray, tuple, int]:
     """Solve r_free(u) = 0 from u0.
 
     ``linear(K, r)`` solves the Newton system (default: a new ``backend`` factorisation at
     every iteration; :class:`spine_mj.fe.linsolve.ReusedFactor` reuses one while it works).
+    With ``chord`` the solve starts with chord iterations (u -= K_old^-1 r with a stored
+    factorisation, residuals only, no element tangents) while each one at least halves the
+    residual, and switches to full Newton otherwise; a converged chord phase ends with one
+    tangent evaluation at the solution, so the returned K_ff is always that of u.
 
     Returns:
-        (u, last evaluation (r_f, r_u, K_ff, data) at u, number of Newton iterations).
+        (u, last evaluation (r_f, r_u, K_ff, data) at u, number of iterations).
 
     Raises:
         SolverError: no convergence, inverted element or NaN.
     """
-    try:
-        ev = evaluate(u0, True)
-    except ElementFailure as exc:
-        raise SolverError(
-            "initial state invalid", load_step=load_step, element=exc.element, residual=np.nan
-        ) from exc
+    chords = 0
+    if chord is not None:
+        u0, done, chords = _chord(evaluate, u0, tol, chord)
+        if done:
+            return u0, _evaluate(evaluate, u0, load_step), chords
+    ev = _evaluate(evaluate, u0, load_step)
     u = u0
     du = np.full(1, np.inf)
     norm = np.linalg.norm(ev[0])
     for it in range(1, tol.max_iter + 1):
         limit = tol.force_rtol * max(np.linalg.norm(ev[1]), tol.force_floor)
         if it > 1 and norm <= limit and np.abs(du).max() <= tol.disp_atol:
-            return u, ev, it - 1
+            return u, ev, chords + it - 1
         if it == 1 and norm <= 0.01 * limit:
-            return u, ev, 0
+            return u, ev, chords
         du = -(linear(ev[2], ev[0]) if linear else linsolve.factorize(ev[2], backend)(ev[0]))
         u, ev, norm, du = _line_search(evaluate, u, du, norm, load_step)
         if not np.isfinite(norm):
@@ -85,6 +94,57 @@ def solve(
         element=-1,
         residual=norm,
     )
+
+
+def _evaluate(evaluate: Evaluate, u: np.ndarray, load_step: str) -> tuple:
+    """Residual and tangent at u; an invalid state is a SolverError."""
+    try:
+        return evaluate(u, True)
+    except ElementFailure as exc:
+        raise SolverError(
+            "initial state invalid", load_step=load_step, element=exc.element, residual=np.nan
+        ) from exc
+
+
+def _chord(
+    evaluate: Evaluate,
+    u: np.ndarray,
+    tol: Tolerances,
+    chord: Chord,
+    max_iter: int = 8,
+    contraction: float = 0.5,
+):
+    """Chord iterations from u: (u reached, converged?, iterations).
+
+    Stops unconverged at the first step that does not shrink the residual by ``contraction``
+    (or inverts an element, or finds no stored factor), keeping the state before it; Newton
+    goes on from there.
+    """
+    try:
+        ev = evaluate(u, False)
+    except ElementFailure:
+        return u, False, 0
+    norm = np.linalg.norm(ev[0])
+    limit = tol.force_rtol * max(np.linalg.norm(ev[1]), tol.force_floor)
+    if norm <= 0.01 * limit:
+        return u, True, 0
+    for it in range(1, max_iter + 1):
+        step = chord(ev[0])
+        if step is None:
+            return u, False, it - 1
+        trial = u - step
+        try:
+            ev_t = evaluate(trial, False)
+        except ElementFailure:
+            return u, False, it - 1
+        norm_t = np.linalg.norm(ev_t[0])
+        limit = tol.force_rtol * max(np.linalg.norm(ev_t[1]), tol.force_floor)
+        if norm_t <= limit and np.abs(step).max() <= tol.disp_atol:
+            return trial, True, it
+        if not norm_t <= contraction * norm:
+            return u, False, it - 1
+        u, ev, norm = trial, ev_t, norm_t
+    return u, False, max_iter
 
 
 def _line_search(evaluate: Evaluate, u, du, norm, load_step):

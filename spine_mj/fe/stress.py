@@ -1,6 +1,7 @@
 """Stress outputs: Cauchy stress per element, von Mises, principal, fibre stress, pressure."""
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -13,22 +14,37 @@ from spine_mj.fe.mesh import Mesh
 class ElementStress:
     """Element averages over the Gauss points (SI, Pa).
 
+    The principal and fibre stresses are computed when first asked for (a co-simulation
+    record needs only the von Mises stress and the pressure).
+
     Attributes:
         cauchy: Cauchy stress, shape (e, 3, 3).
         von_mises: von Mises equivalent stress, shape (e,).
-        principal: principal stresses, descending, shape (e, 3).
         pressure: hydrostatic pressure -tr(sigma)/3, shape (e,).
-        fibre_stress: nominal fibre stress, E_f (lambda - 1) or the tabulated law, in tension
-            (0 if slack or no fibre), (e,).
         fibre_stretch: mean fibre stretch, shape (e,).
+        gauss_stretch: fibre stretch at the Gauss points, shape (e, 8).
+        params: the material constants (for the fibre law).
     """
 
     cauchy: np.ndarray
     von_mises: np.ndarray
-    principal: np.ndarray
     pressure: np.ndarray
-    fibre_stress: np.ndarray
     fibre_stretch: np.ndarray
+    gauss_stretch: np.ndarray = dataclasses.field(repr=False)
+    params: Params = dataclasses.field(repr=False)
+
+    @functools.cached_property
+    def principal(self) -> np.ndarray:
+        """Principal stresses, descending, shape (e, 3)."""
+        return np.linalg.eigvalsh(self.cauchy)[:, ::-1]
+
+    @functools.cached_property
+    def fibre_stress(self) -> np.ndarray:
+        """Nominal fibre stress (E_f (lambda - 1) or the tabulated law) in tension, (e,).
+
+        Zero where the fibres are slack or absent.
+        """
+        return self.params.fibre_stress(self.gauss_stretch).mean(axis=1)
 
 
 def cauchy(fields: Result) -> np.ndarray:
@@ -51,14 +67,8 @@ def element_stress(fields: Result, prm: Params) -> ElementStress:
     """Element stress summary of a solution's kernel fields."""
     sig = cauchy(fields).mean(axis=1)
     lam = fields.stretch
-    fibre = prm.fibre_stress(lam).mean(axis=1)
     return ElementStress(
-        sig,
-        von_mises(sig),
-        np.linalg.eigvalsh(sig)[:, ::-1],
-        -np.trace(sig, axis1=1, axis2=2) / 3,
-        fibre,
-        lam.mean(axis=1),
+        sig, von_mises(sig), -np.trace(sig, axis1=1, axis2=2) / 3, lam.mean(axis=1), lam, prm
     )
 
 

@@ -170,7 +170,9 @@ def test_prepressure_loads_the_endplates_at_rest(monkeypatch):
     d = levels.build("C5-C6", viscous=False, n_layers=4, prepressure=70e3)
     sol = d.solve_motion(np.zeros(6))
     assert d.nucleus_pressure(sol) == pytest.approx(70e3, rel=2e-3)
-    assert np.array_equal(d.state.u, sol.u)  # the inflated rest state is committed
+    # the inflated rest state is committed: solving it again moves no node beyond the Newton
+    # displacement tolerance (1e-7 of the disc height, ~3e-10 m)
+    np.testing.assert_allclose(sol.u, d.state.u, rtol=0, atol=1e-10)
     # the pressurised nucleus pushes the upper endplate up, the stretched annulus pulls it back
     nucleus_area = 0.38 * np.pi / 4 * 18.95e-3 * 16.05e-3
     assert 0 < sol.wrench[2] < 70e3 * nucleus_area
@@ -181,10 +183,13 @@ def test_commit_reuses_the_converged_factorisation_as_predictor():
     q = np.array([0, 0, -0.02e-3, 0, 2 * DEG, 0])
     d.commit(d.solve_motion(q))
     step = q + np.array([0, 0, 0, 0, 0.05 * DEG, 0])
+    factorizations = d.factors.factorizations
     warm = d.solve_motion(step)
     fresh = levels.build("C5-C6", viscous=False, n_layers=4).solve_motion(step)
-    assert np.allclose(warm.wrench, fresh.wrench, rtol=1e-6, atol=1e-9)
-    assert warm.newton_iterations <= 2 < fresh.newton_iterations
+    scale = np.abs(fresh.wrench).max()  # both converged to 1e-6 of the reaction
+    np.testing.assert_allclose(warm.wrench, fresh.wrench, rtol=0, atol=1e-6 * scale)
+    assert warm.newton_iterations <= 3 < fresh.newton_iterations  # chord steps on the factor
+    assert d.factors.factorizations == factorizations
     d.state = d.initial_state()  # assigning the state drops the cached predictor
     assert d._predictor is None
 
