@@ -179,31 +179,29 @@ class Tangent(Scheme):
         self.errors: list[float] = []
         self.record_motion = 0.25
         self.previous = None
-        """(q, tangent, sensitivity) of the solve before the last one, or None."""
+        """The solve before the last one, or None."""
+        self._weight = 1.0 / np.repeat([scale.translation_m, scale.rotation_rad], 3)
+        self._direction: np.ndarray | None = None  # w D / <w D, w D>, or None
 
     def _commit(self, q, t, sol) -> None:
-        sens = getattr(self.solution, "sensitivity", None)
-        self.previous = (self.q_ref, self.solution.tangent, sens)
+        d = (q - self.q_ref) * self._weight
+        dd = float(d @ d)  # < 1e-6: the two solves at (nearly) the same motion, no curvature
+        self._direction = d / dd if dd >= 1e-6 else None
+        self.previous = self.solution
         super()._commit(q, t, sol)
         self.rates = self._rates()
 
-    def _curvature(self, dq: np.ndarray) -> float:
-        """Half of c, the multiple of the last solve-to-solve motion D that dq repeats (0: none)."""
-        if self.previous is None:
-            return 0.0
-        w = 1.0 / np.repeat([self.initial_scale.translation_m, self.initial_scale.rotation_rad], 3)
-        d = (self.q_ref - self.previous[0]) * w
-        dd = float(d @ d)
-        if dd < 1e-6:  # the last two solves at (nearly) the same motion: no curvature seen
-            return 0.0
-        return 0.5 * float(np.clip(d @ (dq * w) / dd, -2.0, 2.0))
+    def _effective(self, dq: np.ndarray, name: str) -> np.ndarray | None:
+        """The solution's ``tangent`` or ``sensitivity`` corrected for curvature.
 
-    def _effective(self, dq: np.ndarray, index: int, current: np.ndarray | None):
-        """The tangent (index 1) or sensitivity (2) plus c/2 times its change since the previous."""
-        half_c = self._curvature(dq)
-        old = None if self.previous is None else self.previous[index]
-        if half_c == 0.0 or old is None or current is None or old.shape != current.shape:
+        It is taken plus c/2 times its change since the previous solve, c the multiple of the
+        last solve-to-solve motion D that dq repeats.
+        """
+        current = getattr(self.solution, name, None)
+        old = getattr(self.previous, name, None)
+        if self._direction is None or old is None or current is None:
             return current
+        half_c = 0.5 * float(np.clip(self._direction @ (dq * self._weight), -2.0, 2.0))
         return current + half_c * (current - old)
 
     def _rates(self) -> np.ndarray:
@@ -218,7 +216,7 @@ class Tangent(Scheme):
 
     def predict(self, q, t):  # noqa: D102
         dq = q - self.q_ref
-        w = self.solution.wrench + self._effective(dq, 1, self.solution.tangent) @ dq
+        w = self.solution.wrench + self._effective(dq, "tangent") @ dq
         if len(self.rates) and t > self.t_ref:
             tau = self.disc.prony.tau
             w = w + (tau * -np.expm1(-(t - self.t_ref) / tau)) @ self.rates
@@ -247,7 +245,7 @@ class Tangent(Scheme):
         if self.initial_scale.norm(q - self.q_ref) <= self.record_motion:
             return self.solution
         start = time.perf_counter()
-        sens = self._effective(q - self.q_ref, 2, self.solution.sensitivity)
+        sens = self._effective(q - self.q_ref, "sensitivity")
         out = self.disc.extrapolate(
             self.solution, q, t - self.t_ref, wrench=self.predict(q, t), sensitivity=sens
         )

@@ -16,7 +16,7 @@ from spine_mj.fe.disc import Tolerances
 COUPLED_TOLERANCES = Tolerances(force_rtol=1e-5, disp_rtol=1e-5)
 """Newton tolerances of co-simulated discs: residual 1e-5 of the reaction, last displacement
 update 1e-5 of the disc height. Ten and a hundred times looser than the validation defaults,
-still far below the 5e-3 prediction error the tangent scheme accepts; one Newton iteration
+still far below the 1.5e-3 prediction error the tangent scheme accepts; one Newton iteration
 fewer in most coupled solves."""
 
 

@@ -102,7 +102,8 @@ class Disc:
             tol.max_iter,
         )
         self.max_substeps = tol.max_substeps
-        self._predictor = self._sensitivity = None
+        self._warm: Solution | None = None
+        """The committed solution if it carries a tangent (predictor, sensitivity)."""
         self._stress: tuple[Solution, stress.ElementStress] | None = None
         self.state = self.initial_state()
 
@@ -115,17 +116,17 @@ class Disc:
     def backend(self, value: str) -> None:
         self._backend = value
         self.factors = linsolve.ReusedFactor(value)
-        self._predictor = self._sensitivity = None
+        self._warm = None
 
     @property
     def state(self) -> State:
-        """The accepted state (set by commit; assigning it drops the cached predictors)."""
+        """The accepted state (set by commit; assigning it drops the committed solve's tangent)."""
         return self._state
 
     @state.setter
     def state(self, value: State) -> None:
         self._state = value
-        self._predictor = self._sensitivity = None
+        self._warm = None
 
     def initial_state(self) -> State:
         """The undeformed, unloaded state with zero history."""
@@ -233,8 +234,8 @@ class Disc:
         K_ff of the committed solve (the consistent tangent there) is solved to 1e-3 by CG on
         the reused factor; otherwise the stored factor itself serves.
         """
-        if self._predictor is not None and u is self.state.u:
-            kff = self._predictor[0]
+        if self._warm is not None and u is self.state.u:
+            kff = self._warm.predictor[0]
             return lambda r: self.factors.solve(kff, r, rtol=1e-3)
         return self.factors.chord
 
@@ -247,15 +248,9 @@ class Disc:
         if np.array_equal(q_old, q_new):
             return u, 0
         new = self._predict(u, q_old, q_new)
-        if self._sensitivity is not None and u is self.state.u:
+        if self._warm is not None and u is self.state.u:
             out = new.ravel().copy()  # first order from the committed solve: no linear solve
-            out[self.free] = u.ravel()[self.free] + self._sensitivity @ (q_new - q_old)
-            return out.reshape(-1, 3), 0
-        if self._predictor is not None and u is self.state.u:
-            kff, kfu = self._predictor  # the committed state is converged: r_f = 0
-            out = new.ravel().copy()
-            du_u = (new - u).ravel()[self.up_dofs]
-            out[self.free] = u.ravel()[self.free] - self._linear(kff, kfu @ du_u)
+            out[self.free] = u.ravel()[self.free] + self._warm.sensitivity @ (q_new - q_old)
             return out.reshape(-1, 3), 0
         evaluate = self._evaluator(u.ravel(), dt)
         try:
@@ -449,8 +444,7 @@ class Disc:
         s_new = sol.fields.S_iso
         h = viscoelastic.update(self.prony, sol.dt, self.state.history, self.state.s_prev, s_new)
         self.state = State(sol.u.copy(), sol.q.copy(), h, s_new.copy())
-        self._predictor = sol.predictor  # after the setter, which clears them
-        self._sensitivity = sol.sensitivity
+        self._warm = sol if sol.sensitivity is not None else None  # after the setter
 
 
 def _motion(q, name: str = "q") -> np.ndarray:

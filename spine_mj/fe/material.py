@@ -7,9 +7,10 @@ Cauchy-Green tensor (P, 6), S the second Piola-Kirchhoff stress [Pa] (P, 6), D [
 """
 
 import dataclasses
+import functools
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
+from scipy.interpolate import CubicHermiteSpline, PchipInterpolator
 
 IV = np.array([0, 1, 2, 0, 1, 0])
 JV = np.array([0, 1, 2, 1, 2, 2])
@@ -185,6 +186,11 @@ class FibreCurve:
     stress: np.ndarray
     slope: np.ndarray
 
+    @functools.cached_property
+    def spline(self) -> CubicHermiteSpline:
+        """The cubic Hermite spline through the knots with their slopes."""
+        return CubicHermiteSpline(self.strain, self.stress, self.slope)
+
 
 def pchip_curve(strain: np.ndarray, stress: np.ndarray) -> FibreCurve:
     """The monotone (Fritsch-Carlson / PCHIP) cubic through tabulated points, slack-continuous.
@@ -232,21 +238,8 @@ def curve_stress(eps: np.ndarray, curve: FibreCurve) -> tuple[np.ndarray, np.nda
         (sigma, dsigma/deps), both shape (P,) [Pa].
     """
     x, y, m = curve.strain, curve.stress, curve.slope
-    i = np.clip(np.searchsorted(x, eps, side="right") - 1, 0, len(x) - 2)
-    h = x[i + 1] - x[i]
-    t = (eps - x[i]) / h
-    t2, t3 = t * t, t * t * t
-    s = (
-        (2 * t3 - 3 * t2 + 1) * y[i]
-        + (t3 - 2 * t2 + t) * h * m[i]
-        + (3 * t2 - 2 * t3) * y[i + 1]
-        + (t3 - t2) * h * m[i + 1]
-    )
-    ds = (
-        (6 * t2 - 6 * t) * (y[i] - y[i + 1]) / h
-        + (3 * t2 - 4 * t + 1) * m[i]
-        + (3 * t2 - 2 * t) * m[i + 1]
-    )
+    inside = np.clip(eps, x[0], x[-1])
+    s, ds = curve.spline(inside), curve.spline(inside, 1)
     above = eps > x[-1]
     s = np.where(above, y[-1] + m[-1] * (eps - x[-1]), s)
     ds = np.where(above, m[-1], ds)

@@ -191,7 +191,7 @@ def test_commit_reuses_the_converged_factorisation_as_predictor():
     assert warm.newton_iterations <= 3 < fresh.newton_iterations  # chord steps on the factor
     assert d.factors.factorizations == factorizations
     d.state = d.initial_state()  # assigning the state drops the cached predictor
-    assert d._predictor is None
+    assert d._warm is None
 
 
 def _flexed_disc():
