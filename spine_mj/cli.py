@@ -109,7 +109,9 @@ def _plugins() -> list:
         from spine_mj.fe import command as fe_command
     except ImportError:
         return mods
-    mods += [fe_command, calibration]
+    from spine_mj.protocols import disc_tables
+
+    mods += [fe_command, calibration, disc_tables]
     return mods
 
 

@@ -4,14 +4,17 @@ The seed paper's tables are calibration targets. This module fits chosen entries
 fe_materials.toml, each within bounds stated with their source in fe_calibration.toml, by bounded
 least squares (scipy.optimize.least_squares) on the log-ratios model / experiment: target
 ``table2``, Moroney's eight C5-C6 load cases; target ``table1``, the L4-L5 flexion stiffness of
-Schmidt et al. Run ``spine-mj calibrate-disc --target table2`` (or ``table1``) to repeat a fit
-and print the result; calibrated values are entered in fe_materials.toml by hand, with the fit
-as their source.
+Schmidt et al. Moroney's specimens (posterior elements removed) keep the anterior and posterior
+longitudinal ligaments, so the Table 2 fit of the command line loads the disc in parallel with
+them (``--no-ligaments``: the disc alone). Run ``spine-mj calibrate-disc --target table2`` (or
+``table1``) to repeat a fit and print the result; calibrated values are entered in
+fe_materials.toml by hand, with the fit as their source.
 """
 
 import argparse
 import copy
 import dataclasses
+import functools
 import json
 import sys
 import tomllib
@@ -22,7 +25,7 @@ import numpy as np
 from scipy import optimize
 
 from spine_mj.errors import InputError, NumericalError
-from spine_mj.fe import levels, validation
+from spine_mj.fe import disc, levels, validation
 
 CALIBRATION_FILE = "fe_calibration.toml"
 FAILED_RESIDUAL = 3.0
@@ -110,9 +113,15 @@ def score(log_ratios: np.ndarray) -> float:
     return float(np.mean(np.abs(log_ratios)))
 
 
-def table2_residuals(table: dict, level: str = "C5-C6") -> np.ndarray:
-    """ln(model / Moroney) of the eight Table 2 cases for the disc built from ``table``."""
-    rows = validation.table2(levels.build(level, viscous=False, table=table))
+def table2_residuals(
+    table: dict, level: str = "C5-C6", spring: disc.Spring | None = None
+) -> np.ndarray:
+    """ln(model / Moroney) of the eight Table 2 cases for the disc built from ``table``.
+
+    ``spring``: structures in parallel with the disc (Moroney's specimens keep the anterior and
+    posterior longitudinal ligaments: :func:`spine_mj.protocols.specimen.longitudinal_ligaments`).
+    """
+    rows = validation.table2(levels.build(level, viscous=False, table=table), spring=spring)
     return table2_log_ratios(rows)
 
 
@@ -280,10 +289,25 @@ def register(subparsers) -> argparse.ArgumentParser:
         description=__doc__.splitlines()[0],
     )
     p.add_argument("--target", default="table2", help="table2 (Moroney) or table1 (Schmidt)")
+    p.add_argument(
+        "--no-ligaments",
+        action="store_true",
+        help="table2: the disc alone, without the ALL and PLL of Moroney's specimens",
+    )
     p.add_argument("--max-iterations", type=int, default=10, help="least-squares steps")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run, func=run)
     return p
+
+
+def _residuals(target: str, ligaments: bool) -> Callable[[dict], np.ndarray]:
+    """The residuals of a CLI target: Table 2 on Moroney's specimen (disc, ALL and PLL)."""
+    if target != "table2" or not ligaments:
+        return TARGETS[target]
+    from spine_mj.protocols.specimen import longitudinal_ligaments  # MuJoCo for the geometry
+
+    spring = longitudinal_ligaments("C5-C6", levels.level("C5-C6").height)
+    return functools.partial(table2_residuals, spring=spring)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -292,13 +316,24 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--max-iterations {args.max_iterations}: expected an integer >= 1")
     if args.target not in TARGETS:
         raise InputError(f"--target {args.target!r}: expected one of {sorted(TARGETS)}")
+    if args.no_ligaments and args.target != "table2":
+        raise InputError(f"--no-ligaments: applies to --target table2, not {args.target}")
 
     def progress(n: int, values: np.ndarray, s: float) -> None:
         vals = np.array2string(values, precision=4)
         print(f"evaluation {n}: {vals} score {s:.4f}", file=sys.stderr)
 
-    result = calibrate(target=args.target, max_iterations=args.max_iterations, progress=progress)
-    out = dict(report(result), target=args.target)
+    result = calibrate(
+        target=args.target,
+        residuals=_residuals(args.target, ligaments=not args.no_ligaments),
+        max_iterations=args.max_iterations,
+        progress=progress,
+    )
+    out = dict(
+        report(result),
+        target=args.target,
+        ligaments=args.target == "table2" and not args.no_ligaments,
+    )
     if args.json:
         print(json.dumps(out, indent=2))
         return 0

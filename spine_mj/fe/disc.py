@@ -7,12 +7,16 @@ follow P1 rigidly (exact finite rotation), lower endplate nodes are fixed.
 """
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 
 from spine_mj.errors import InputError
 from spine_mj.fe import assemble, element, hex8, linsolve, newton, rigid, stress, viscoelastic
 from spine_mj.fe.mesh import Mesh
+
+Spring = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+"""Structures in parallel with the disc: q (6,) -> (wrench on the slave (6,), d wrench / d q)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -370,12 +374,18 @@ class Disc:
         rtol: float = 1e-6,
         max_iter: int = 30,
         max_rotation: float = 0.05,
+        spring: Spring | None = None,
     ) -> Solution:
         """Equilibrium under an applied wrench on the slave (force [N], moment [N m] about P1).
 
         Newton on q with the consistent 6x6 tangent (each update limited to ``max_rotation``
         [rad] and 0.05 h), in ``steps`` load increments, doubled automatically when a step
         fails; does not change the state.
+
+        ``spring`` adds structures in parallel with the disc (ligaments of a motion-segment
+        specimen): ``spring(q)`` returns their wrench on the slave (6,) [N, N m about the moved
+        P1, master frame] and its 6x6 derivative with respect to q. Equilibrium is then disc +
+        spring + applied = 0. The solution's ``wrench`` and ``tangent`` stay those of the disc.
         """
         w_ext = _motion(wrench, "wrench")
         viscoelastic.coefficients(self.prony, dt)  # validates dt
@@ -383,23 +393,25 @@ class Disc:
             raise InputError(f"steps = {steps!r}: expected an integer >= 1")
         while True:
             try:
-                return self._load_steps(w_ext, dt, int(steps), rtol, max_iter, max_rotation)
+                return self._load_steps(
+                    w_ext, dt, int(steps), rtol, max_iter, max_rotation, spring or _no_spring
+                )
             except newton.SolverError:
                 if 2 * steps > self.max_substeps:
                     raise
                 steps *= 2
 
-    def _load_steps(self, w_ext, dt, steps, rtol, max_iter, max_rotation) -> Solution:
+    def _load_steps(self, w_ext, dt, steps, rtol, max_iter, max_rotation, spring) -> Solution:
         h = self.mesh.height
         f_ext, m_ext = np.linalg.norm(w_ext[:3]), np.linalg.norm(w_ext[3:])
         scale = (max(f_ext, m_ext / h, 1e-6), max(m_ext, f_ext * h, 1e-6 * h))
         u, q = self.state.u, self.state.q
-        sol, total, res = None, 0, np.zeros(6)
+        sol, total, res, k_spring = None, 0, np.zeros(6), np.zeros((6, 6))
         for k in range(1, steps + 1):
             target = w_ext * k / steps
             for _ in range(max_iter):
                 if sol is not None:
-                    dq = -np.linalg.solve(sol.tangent, res)
+                    dq = -np.linalg.solve(sol.tangent + k_spring, res)
                     limit = max(
                         np.abs(dq[:3]).max() / (0.05 * h), np.abs(dq[3:]).max() / max_rotation
                     )
@@ -407,7 +419,8 @@ class Disc:
                 new = self._march(q, dt, u, self.state.q if sol is None else sol.q, True)
                 total += new.newton_iterations
                 sol, u = new, new.u
-                res = sol.wrench + target
+                w_spring, k_spring = spring(sol.q)
+                res = sol.wrench + w_spring + target
                 if (
                     np.linalg.norm(res[:3]) <= rtol * scale[0]
                     and np.linalg.norm(res[3:]) <= rtol * scale[1]
@@ -445,6 +458,10 @@ class Disc:
         h = viscoelastic.update(self.prony, sol.dt, self.state.history, self.state.s_prev, s_new)
         self.state = State(sol.u.copy(), sol.q.copy(), h, s_new.copy())
         self._warm = sol if sol.sensitivity is not None else None  # after the setter
+
+
+def _no_spring(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return np.zeros(6), np.zeros((6, 6))
 
 
 def _motion(q, name: str = "q") -> np.ndarray:

@@ -33,6 +33,16 @@ class Level:
     """Height at the disc centre [m] (domed upper endplate); None = flat (wedge) endplates."""
 
     @property
+    def height(self) -> float:
+        """Height of the slave point P1 above P2 [m] (the mesh's ``height``, no endplate).
+
+        The centre height if domed, otherwise the mean of the rim heights.
+        """
+        if self.centre_height is not None:
+            return self.centre_height
+        return 0.5 * (self.anterior_height + self.posterior_height)
+
+    @property
     def lumbar(self) -> bool:
         """True for an L level."""
         return self.name.startswith("L")

@@ -75,20 +75,31 @@ def table1(d: disc.Disc, max_angle_deg: float = np.inf) -> list[dict]:
     return out
 
 
-def table2(d: disc.Disc, preload: float = PRELOAD_N) -> list[dict]:
-    """Moroney load cases on a cervical disc: motion along the load [mm or deg]."""
-    base = d.solve_load(np.array([0, 0, -preload, 0, 0, 0]))
+def table2(
+    d: disc.Disc, preload: float = PRELOAD_N, spring: disc.Spring | None = None
+) -> list[dict]:
+    """Moroney load cases on a cervical disc: motion along the load [mm or deg].
+
+    Args:
+        d: the disc (its state is reset to the initial one after every case).
+        preload: compressive preload of every case but compression [N].
+        spring: structures in parallel with the disc (see :meth:`Disc.solve_load`), e.g. the
+            longitudinal ligaments of Moroney's specimens. With a spring the compression is
+            measured from the unloaded equilibrium (spring pretension against the disc).
+    """
+    base = d.solve_load(np.array([0, 0, -preload, 0, 0, 0]), spring=spring)
+    rest = np.zeros(6) if spring is None else d.solve_load(np.zeros(6), spring=spring).q
     out = []
     for r in table2_reference():
         index, sign = MODES[r["mode"]]
         w = np.zeros(6)
         w[index] = sign * float(r["load_N_or_Nm"])
         if r["mode"] == "compression":
-            sol, ref_q = d.solve_load(w), np.zeros(6)
+            sol, ref_q = d.solve_load(w, spring=spring), rest
         else:
             d.commit(base)
             w[2] -= preload
-            sol, ref_q = d.solve_load(w), base.q
+            sol, ref_q = d.solve_load(w, spring=spring), base.q
         d.state = d.initial_state()
         unit = DEG if index >= 3 else MM
         out.append(

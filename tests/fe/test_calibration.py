@@ -128,6 +128,21 @@ def test_cli_prints_the_cases_and_the_scores(monkeypatch, capsys):
     assert out["score_calibrated"] == pytest.approx(0.1)
 
 
+def test_cli_table2_fits_moroney_specimen_with_its_ligaments(monkeypatch, capsys):
+    p = _params()
+    fake = calibration.Result(
+        p, np.array([0.6, 30.0]), np.array([0.4, 44.0]), *[np.zeros(8)] * 2, 3, 0
+    )
+    seen = {}
+    monkeypatch.setattr(calibration, "calibrate", lambda **kw: seen.update(kw) or fake)
+    assert main(["calibrate-disc", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["ligaments"] is True
+    assert seen["residuals"].keywords["spring"].names == ("ALL_C5_C6", "PLL_C5_C6")
+    assert main(["calibrate-disc", "--no-ligaments", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["ligaments"] is False
+    assert seen["residuals"] is calibration.table2_residuals
+
+
 def test_cli_bad_option_is_one_line_and_exit_2(capsys):
     assert main(["calibrate-disc", "--max-iterations", "0"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -135,3 +150,6 @@ def test_cli_bad_option_is_one_line_and_exit_2(capsys):
     assert main(["calibrate-disc", "--target", "table3"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["spine-mj: error: --target 'table3': expected one of ['table1', 'table2']"]
+    assert main(["calibrate-disc", "--target", "table1", "--no-ligaments"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["spine-mj: error: --no-ligaments: applies to --target table2, not table1"]

@@ -234,3 +234,19 @@ def test_relaxation_rate_is_zero_without_history():
     sol = d.solve_motion(np.array([0, 0, 0, 0, 0.5 * DEG, 0]))
     d.commit(sol)
     assert d.relaxation_rate(sol).shape == (0, 6)
+
+
+def test_load_control_with_a_parallel_spring_shares_the_load():
+    d = levels.cylinder(R, L)
+    area, _ = _section(d.mesh, 8)
+    k_disc = E_CYL * area / L  # N/m
+    k_spring, force = 1.5 * k_disc, 20.0  # N/m, N (strain 1e-6: linear)
+
+    def spring(q):
+        k = np.zeros((6, 6))
+        k[2, 2] = -k_spring
+        return k @ q, k
+
+    sol = d.solve_load(np.array([0, 0, -force, 0, 0, 0]), spring=spring)
+    assert sol.q[2] == pytest.approx(-force / (k_disc + k_spring), rel=1e-5)
+    assert sol.wrench[2] == pytest.approx(force * k_disc / (k_disc + k_spring), rel=1e-5)

@@ -1,0 +1,89 @@
+"""``spine-mj disc-tables``: the FE discs against the seed's Tables 1 and 2 and the literature.
+
+Table 1: the L4-L5 disc under prescribed flexion (moments and stiffness against the seed's model,
+Shirazi-Adl / Schmidt and Little). Table 2: the C5-C6 disc under Moroney's loads, by default in
+parallel with the ALL and PLL as in Moroney's specimens (``--no-ligaments``: the disc alone, as
+the seed's model). compression: the L4-L5 disc under 500 N with the lumbar nucleus pre-pressure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from spine_mj.errors import InputError
+from spine_mj.fe import levels, validation
+from spine_mj.protocols.specimen import longitudinal_ligaments
+
+TABLES = ("1", "2", "compression")
+
+
+def table2_rows(ligaments: bool = True, level: str = "C5-C6") -> list[dict]:
+    """Table 2 rows (:func:`spine_mj.fe.validation.table2`) of the packaged disc of ``level``."""
+    d = levels.build(level, viscous=False)
+    spring = longitudinal_ligaments(level, d.mesh.height) if ligaments else None
+    return validation.table2(d, spring=spring)
+
+
+def mean_abs_log(model, reference) -> float:
+    """Mean |ln(model / reference)| of paired magnitudes (0: a perfect match)."""
+    model, reference = np.abs(np.asarray(model, float)), np.abs(np.asarray(reference, float))
+    return float(np.mean(np.abs(np.log(model / reference))))
+
+
+def register(subparsers) -> argparse.ArgumentParser:
+    """Add the ``disc-tables`` subcommand to an argparse subparsers object."""
+    p = subparsers.add_parser(
+        "disc-tables",
+        help="FE discs against the seed's Table 1, Table 2 or the lumbar compression",
+        description=__doc__.splitlines()[0],
+    )
+    p.add_argument("--table", default="2", help="1, 2 or compression")
+    p.add_argument(
+        "--no-ligaments",
+        action="store_true",
+        help="table 2: the disc alone, without the ALL and PLL of Moroney's specimens",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run, func=run)
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    """Compute one table and print it."""
+    if args.table not in TABLES:
+        raise InputError(f"--table {args.table!r}: expected one of {', '.join(TABLES)}")
+    if args.no_ligaments and args.table != "2":
+        raise InputError(f"--no-ligaments: applies to --table 2, not {args.table}")
+    if args.table == "1":
+        out = {"table": "1", "rows": validation.table1(levels.build("L4-L5", viscous=False))}
+    elif args.table == "compression":
+        d = levels.build("L4-L5", viscous=False, prepressure=levels.LUMBAR_PREPRESSURE)
+        out = {"table": "compression", "rows": [validation.compression(d)]}
+    else:
+        rows = table2_rows(ligaments=not args.no_ligaments)
+        out = {
+            "table": "2",
+            "ligaments": not args.no_ligaments,
+            "rows": rows,
+            "score": mean_abs_log([r["model"] for r in rows], [r["moroney"] for r in rows]),
+            "score_seed": mean_abs_log(
+                [r["seed_without_endplate"] for r in rows], [r["moroney"] for r in rows]
+            ),
+        }
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    rows = out["rows"]
+    keys = list(rows[0])
+    print(" ".join(f"{k:>16}" for k in keys))
+    for r in rows:
+        print(" ".join(f"{v:16.4g}" if isinstance(v, float) else f"{v!s:>16}" for v in r.values()))
+    if "score" in out:
+        print(
+            f"mean |ln(model / Moroney)|: {out['score']:.3f} "
+            f"(the seed's model without endplate: {out['score_seed']:.3f})"
+        )
+    return 0

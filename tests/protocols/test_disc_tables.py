@@ -1,0 +1,54 @@
+import json
+
+import pytest
+
+from spine_mj.cli import main
+from spine_mj.protocols import disc_tables
+
+
+def test_mean_abs_log_by_hand():
+    assert disc_tables.mean_abs_log([2.0, -0.5], [1.0, 1.0]) == pytest.approx(0.6931471805599453)
+
+
+def test_table2_json_scores_model_and_seed(monkeypatch, capsys):
+    rows = [
+        dict(mode="flexion", load=1.6, model=7.02 * 2, moroney=7.02, seed_with_endplate=6.188,
+             seed_without_endplate=6.045, newton_iterations=3),
+        dict(mode="extension", load=1.6, model=4.8, moroney=-4.8, seed_with_endplate=-6.532,
+             seed_without_endplate=-6.366, newton_iterations=3),
+    ]  # fmt: skip
+    seen = {}
+
+    def fake(ligaments=True):
+        seen["ligaments"] = ligaments
+        return rows
+
+    monkeypatch.setattr(disc_tables, "table2_rows", fake)
+    assert main(["disc-tables", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert seen["ligaments"] is True and out["ligaments"] is True
+    assert out["score"] == pytest.approx(0.5 * 0.6931471805599453)
+    assert out["score_seed"] == pytest.approx(disc_tables.mean_abs_log([6.045, 6.366], [7.02, 4.8]))
+    assert main(["disc-tables", "--no-ligaments"]) == 0
+    text = capsys.readouterr().out
+    assert seen["ligaments"] is False
+    assert "mean |ln(model / Moroney)|: 0.347 (the seed's model without endplate: " in text
+
+
+def test_compression_table_runs_the_lumbar_disc(capsys):
+    assert main(["disc-tables", "--table", "compression", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)["rows"][0]
+    assert row["load_N"] == 500.0
+    assert 440 < row["secant_stiffness_N_per_mm"] < 2420  # literature.md 5.1 range
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--table", "3"], "--table '3': expected one of 1, 2, compression"),
+        (["--table", "1", "--no-ligaments"], "--no-ligaments: applies to --table 2, not 1"),
+    ],
+)
+def test_bad_options_are_one_line_and_exit_2(argv, message, capsys):
+    assert main(["disc-tables", *argv]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [f"spine-mj: error: {message}"]
