@@ -1,6 +1,6 @@
 """FE-call reduction of the co-simulation: tangent scheme against the every-stage reference.
 
-Run: python benchmarks/cosim.py [--json] [--quick] [--window S] [--tight]
+Run: python benchmarks/cosim.py [--json] [--quick] [--window S] [--tight] [--wall-only N]
 Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7, records every
 1 ms. The every-stage reference and the tangent scheme are compared over the reference window
 (--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
@@ -8,7 +8,8 @@ the FE 4-5 times per 50 us step, about 90 000 solves over 0.4 s); the tangent ru
 run are timed over the whole duration. Prints the ratios of the issue (as JSON with --json).
 --tight adds a whole-duration reference within reach: the tangent scheme with a 3x tighter
 target error (0.05 %, the default is 0.15 %) and checks every 2 ms, against which the default
-run is compared too.
+run is compared too. --wall-only N skips the references and times the tangent and the bushing
+run alternately N times (medians and every wall; for a noisy machine).
 """
 
 import argparse
@@ -55,7 +56,11 @@ def main():
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--window", type=float, default=None, help="reference window [s]")
     parser.add_argument("--tight", action="store_true", help="also a tight whole-run reference")
+    parser.add_argument("--wall-only", type=int, default=0, metavar="N", help="N timed pairs only")
     args = parser.parse_args()
+    if args.wall_only > 0:
+        report(walls(args.wall_only, 0.02 if args.quick else 0.4), args.json)
+        return
     window, duration = (2e-3, 0.02) if args.quick else (0.4, 0.4)
     window = min(args.window, duration) if args.window else window
     ref, wall_ref, solves_ref, _ = run("every-stage", window)
@@ -91,7 +96,32 @@ def main():
                 np.max(np.abs(stress(full) / stress(tight) - 1)) * 100
             ),
         }
-    if args.json:
+    report(out, args.json)
+
+
+def walls(n, duration):
+    """Tangent and bushing runs timed alternately n times: every wall and the medians [s]."""
+    tangent, bushing = [], []
+    for _ in range(n):
+        _, wall, solves, factorizations = run("tangent", duration)
+        tangent.append(round(wall, 2))
+        bushing.append(round(run("tangent", duration, fe=False)[1], 2))
+    med_t, med_b = float(np.median(tangent)), float(np.median(bushing))
+    return {
+        "duration_s": duration,
+        "fe_solves_tangent": solves,
+        "factorizations_tangent": factorizations,
+        "wall_s_tangent": tangent,
+        "wall_s_bushing": bushing,
+        "median_wall_s_tangent": med_t,
+        "median_wall_s_bushing": med_b,
+        "wall_ratio_tangent_to_bushing": round(med_t / med_b, 1),
+    }
+
+
+def report(out, as_json):
+    """Print the results as JSON or one line per key."""
+    if as_json:
         print(json.dumps(out, indent=2))
     else:
         for key, value in out.items():

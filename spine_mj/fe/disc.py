@@ -14,6 +14,7 @@ import numpy as np
 from spine_mj.errors import InputError
 from spine_mj.fe import assemble, element, hex8, linsolve, newton, rigid, stress, viscoelastic
 from spine_mj.fe.mesh import Mesh
+from spine_mj.fe.threads import single_blas_thread
 
 Spring = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 """Structures in parallel with the disc: q (6,) -> (wrench on the slave (6,), d wrench / d q)."""
@@ -192,6 +193,7 @@ class Disc:
         return evaluate
 
     # ---- public solves ----------------------------------------------------------------------
+    @single_blas_thread
     def solve_motion(
         self, q: np.ndarray, dt: float | None = None, *, tangent: bool = True
     ) -> Solution:
@@ -269,6 +271,7 @@ class Disc:
         out[self.up_dofs] = new.ravel()[self.up_dofs]
         return out.reshape(-1, 3), 1
 
+    @single_blas_thread
     def extrapolate(
         self,
         sol: Solution,
@@ -310,6 +313,7 @@ class Disc:
             sol, q=q, wrench=w, u=u, newton_iterations=0, substeps=0, dt=dt, fields=fields
         )
 
+    @single_blas_thread
     def relaxation_rate(self, sol: Solution) -> np.ndarray:
         """Wrench rate [N/s, N m/s] per Prony term, slave held at sol.q, shape (terms, 6).
 
@@ -365,6 +369,7 @@ class Disc:
         """K^-1 b through the reused factorisation (CG to 1e-8 relative, or a new factor)."""
         return self.factors.solve(k, b, rtol=1e-8)
 
+    @single_blas_thread
     def solve_load(
         self,
         wrench: np.ndarray,
@@ -435,6 +440,7 @@ class Disc:
                 )
         return dataclasses.replace(sol, newton_iterations=total)
 
+    @single_blas_thread
     def element_stress(self, sol: Solution) -> stress.ElementStress:
         """Element stresses of a solution (see :mod:`spine_mj.fe.stress`).
 
