@@ -1,11 +1,13 @@
 """Disc specimens: the FE disc with the anterior and posterior longitudinal ligaments.
 
 Moroney et al. (1988, J Biomech 21:769) tested cervical motion segments intact and with the
-posterior elements removed; the seed's Table 2 compares its disc with the latter. Removing the
-posterior elements leaves the two vertebral bodies joined by the disc and by the anterior and
+posterior elements removed; the seed's Table 2 compares its disc with the latter (its Moroney
+motions exceed the intact ones of the seed's Table 5 in every bending mode: flexion 7.02 against
+5.55 deg, extension 4.8 / 3.52, lateral bending 5.41 / 4.71, axial rotation 4.18 / 1.85). Removing
+the posterior elements leaves the two vertebral bodies joined by the disc and by the anterior and
 posterior longitudinal ligaments (ALL, PLL), which run along the front and back of the disc.
-:func:`longitudinal_ligaments` gives those two ligaments of a level as a spring in parallel with
-the FE disc (:meth:`spine_mj.fe.disc.Disc.solve_load`), with the geometry of the MJCF model, the
+:func:`longitudinal_ligaments` gives those two ligaments of a level as a spring in parallel with the
+FE disc (:meth:`spine_mj.fe.disc.Disc.solve_load`), with the geometry of the MJCF model, the
 ligament law of the seed (eq 11, quasi-static: no rate term) and the pretension of eq 19.
 """
 
