@@ -306,7 +306,7 @@ def _residuals(target: str, ligaments: bool) -> Callable[[dict], np.ndarray]:
         return TARGETS[target]
     from spine_mj.protocols.specimen import longitudinal_ligaments  # MuJoCo for the geometry
 
-    spring = longitudinal_ligaments("C5-C6", levels.level("C5-C6").height)
+    spring = longitudinal_ligaments("C5-C6")
     return functools.partial(table2_residuals, spring=spring)
 
 

@@ -120,7 +120,7 @@ class Ligaments:
         check_parameters(
             names, mat.stiffness, neutral, mat.toe_strain, mat.failure_strain, mat.damping
         )
-        rest = _rest_lengths(names, neutral, mat)
+        rest = rest_lengths(names, neutral, mat)
         check_parameters(
             names, mat.stiffness, rest, mat.toe_strain, mat.failure_strain, mat.damping
         )
@@ -241,7 +241,7 @@ def _neutral_lengths(model: mujoco.MjModel, tendon: np.ndarray) -> np.ndarray:
     return data.ten_length[tendon].copy()
 
 
-def _rest_lengths(names: tuple[str, ...], neutral: np.ndarray, mat: LigamentMaterials):
+def rest_lengths(names: tuple[str, ...], neutral: np.ndarray, mat: LigamentMaterials):
     """L0 carrying the pretension at the neutral length (eq 19); L_n where there is none."""
     try:
         return pretension_rest_length(

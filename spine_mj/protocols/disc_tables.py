@@ -14,7 +14,7 @@ import json
 import numpy as np
 
 from spine_mj.errors import InputError
-from spine_mj.fe import levels, validation
+from spine_mj.fe import calibration, levels, validation
 from spine_mj.protocols.specimen import longitudinal_ligaments
 
 TABLES = ("1", "2", "compression")
@@ -30,7 +30,7 @@ def table2_rows(ligaments: bool = True, level: str = "C5-C6") -> list[dict]:
 def mean_abs_log(model, reference) -> float:
     """Mean |ln(model / reference)| of paired magnitudes (0: a perfect match)."""
     model, reference = np.abs(np.asarray(model, float)), np.abs(np.asarray(reference, float))
-    return float(np.mean(np.abs(np.log(model / reference))))
+    return calibration.score(np.log(model / reference))
 
 
 def register(subparsers) -> argparse.ArgumentParser:

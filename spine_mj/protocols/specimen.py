@@ -22,9 +22,10 @@ from spine_mj.anatomy import load_anatomy
 from spine_mj.coupling.callback import compile_spec
 from spine_mj.coupling.pairs import SitePairs
 from spine_mj.errors import InputError
-from spine_mj.fe import rigid
-from spine_mj.ligaments.law import elastic_force, elastic_stiffness, pretension_rest_length
+from spine_mj.fe import levels, rigid
+from spine_mj.ligaments.law import elastic_force, elastic_stiffness
 from spine_mj.ligaments.materials import load_materials
+from spine_mj.ligaments.passive import rest_lengths
 from spine_mj.ligaments.paths import LigamentPath, ligament_paths
 from spine_mj.protocols.fsu import fsu_anatomy
 from spine_mj.xml.builder import build_spec
@@ -108,8 +109,10 @@ class LigamentSpring:
         return w, np.concatenate([df.sum(axis=0), dm.sum(axis=0)])
 
 
-def longitudinal_ligaments(level: str, disc_height: float) -> LigamentSpring:
+def longitudinal_ligaments(level: str, disc_height: float | None = None) -> LigamentSpring:
     """The ALL and PLL of ``level`` as a spring on an FE disc of height ``disc_height`` [m].
+
+    ``disc_height`` defaults to that of the packaged FE disc of the level (``Level.height``).
 
     The ligament paths and the disc reference sites come from the level's functional spinal
     unit at neutral; the FE disc's master point is the inferior site and its slave point P1
@@ -120,6 +123,8 @@ def longitudinal_ligaments(level: str, disc_height: float) -> LigamentSpring:
         InputError: unknown level, or a ligament path that does not run from the inferior to
             the superior vertebra.
     """
+    if disc_height is None:
+        disc_height = levels.level(level).height
     if not disc_height > 0:
         raise InputError(f"disc_height = {disc_height!r}: expected a length > 0 m")
     anatomy = fsu_anatomy(level)
@@ -139,13 +144,7 @@ def longitudinal_ligaments(level: str, disc_height: float) -> LigamentSpring:
         raise InputError(f"level {level}: no ligament path for {', '.join(missing)}")
     origin, insertion, fixed, neutral = (np.array(a) for a in zip(*parts))
     mat = load_materials(anatomy.region).select(names)
-    rest = pretension_rest_length(
-        neutral,
-        stiffness=mat.stiffness,
-        toe_strain=mat.toe_strain,
-        pretension=mat.pretension,
-        failure_strain=mat.failure_strain,
-    )
+    rest = rest_lengths(names, neutral, mat)
     return LigamentSpring(
         names=names,
         origin=(origin - master) @ frame,
