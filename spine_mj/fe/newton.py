@@ -1,4 +1,14 @@
-"""Newton-Raphson with backtracking line search on the free DOFs."""
+"""Newton-Raphson on the free DOFs, with a line search on the residual or on the energy.
+
+The residual forces are the gradient of a strain energy (hyperelastic, with the viscoelastic
+history fixed over a step), so a stable equilibrium is a minimum of that energy. The Newton
+line search backtracks on the residual norm as long as that works. An indefinite tangent (a
+wall that buckles: the posterior annulus of a domed disc in large extension) can make the
+Newton step climb the energy, towards an unstable equilibrium or towards a fold where the
+residual norm has a minimum that is not an equilibrium, and there the residual line search
+stalls; from such a step on, every step goes along the descending one of +-du, with a line
+search on the energy.
+"""
 
 import dataclasses
 from collections.abc import Callable
@@ -56,6 +66,10 @@ def solve(
 ) -> tuple[np.ndarray, tuple, int]:
     """Solve r_free(u) = 0 from u0.
 
+    The line search backtracks on the residual norm. At the first Newton step that neither
+    lowers the residual norm nor descends the energy (r . du >= 0: an indefinite tangent), the
+    solve switches for good to steps along the descending one of +-du with a line search on the
+    energy (:func:`_descend`), from the state before that step.
     ``linear(K, r)`` solves the Newton system (default: a new ``backend`` factorisation at
     every iteration; :class:`spine_mj.fe.linsolve.ReusedFactor` reuses one while it works).
     With ``chord`` the solve starts with chord iterations (u -= K_old^-1 r with a stored
@@ -78,6 +92,7 @@ def solve(
     u = u0
     du = np.full(1, np.inf)
     norm = np.linalg.norm(ev[0])
+    energy = False
     for it in range(1, tol.max_iter + 1):
         limit = _force_limit(ev, tol)
         if it > 1 and norm <= limit and np.abs(du).max() <= tol.disp_atol:
@@ -85,7 +100,14 @@ def solve(
         if it == 1 and norm <= 0.01 * limit:
             return u, ev, chords
         du = -(linear(ev[2], ev[0]) if linear else linsolve.factorize(ev[2], backend)(ev[0]))
-        u, ev, norm, du = _line_search(evaluate, u, du, norm, load_step)
+        slope = ev[0] @ du
+        if not energy:
+            *step, decreased = _line_search(evaluate, u, du, norm, load_step)
+            energy = not decreased and not slope < 0.0
+        if energy:
+            u, ev, norm, du = _descend(evaluate, u, du if slope < 0.0 else -du, ev, load_step)
+        else:
+            u, ev, norm, du = step
         if not np.isfinite(norm):
             raise SolverError("non-finite residual", load_step=load_step, element=-1, residual=norm)
     raise SolverError(
@@ -151,7 +173,12 @@ def _chord(
 
 
 def _line_search(evaluate: Evaluate, u, du, norm, load_step):
-    """Backtrack s = 1, 1/2, ... until the residual norm decreases (or keep the best try)."""
+    """Backtrack s = 1, 1/2, ... until the residual norm decreases (or keep the best try).
+
+    Returns:
+        (u + s du, evaluation there, its residual norm, s du, whether the norm decreased
+        sufficiently).
+    """
     best = None
     failure = None
     s = 1.0
@@ -166,7 +193,7 @@ def _line_search(evaluate: Evaluate, u, du, norm, load_step):
         if best is None or trial < best[2]:
             best = (u + s * du, ev, trial, s * du)
         if trial <= (1.0 - 1e-4 * s) * norm:
-            break
+            return (*best, True)
         s *= 0.5
     if best is None:
         raise SolverError(
@@ -175,4 +202,58 @@ def _line_search(evaluate: Evaluate, u, du, norm, load_step):
             element=failure.element,
             residual=norm,
         ) from failure
-    return best
+    return (*best, False)
+
+
+def _descend(evaluate: Evaluate, u, d, ev, load_step, max_trials: int = 16):
+    """Energy line search along d, a descent direction of the energy (r . d <= 0).
+
+    The step s brackets a zero of the directional derivative of the energy,
+    phi'(s) = r(u + s d) . d: it doubles while phi' < 0 (the energy still falls), halves towards
+    the last good step on an inverted element, and then interpolates linearly (regula falsi)
+    until |phi'(s)| <= 0.5 |phi'(0)| (the strong Wolfe curvature condition). Without it in
+    ``max_trials`` trials, the largest step with phi' < 0 is taken. The first trial
+    (s = 1) is evaluated with its tangent (near convergence it is the one accepted), any other
+    for its residual only, and the accepted step then with its tangent.
+
+    Returns:
+        (u + s d, evaluation there, its residual norm, s d).
+
+    Raises:
+        SolverError: no step with a falling energy was found.
+    """
+    g0 = ev[0] @ d
+    lo, g_lo, hi, g_hi = 0.0, g0, None, None
+    s, failure, trial, at = 1.0, None, None, None
+    for k in range(max_trials):
+        try:
+            trial, at = evaluate(u + s * d, k == 0), s
+            g = trial[0] @ d
+        except ElementFailure as exc:
+            failure, hi, g_hi = exc, s, None
+            s = 0.5 * (lo + s)
+            continue
+        if abs(g) <= 0.5 * abs(g0):
+            break
+        if g < 0.0:
+            lo, g_lo = s, g
+        else:
+            hi, g_hi = s, g
+        if hi is None:
+            s *= 2.0
+        elif g_hi is None:
+            s = 0.5 * (lo + hi)
+        else:
+            s = lo + (hi - lo) * g_lo / (g_lo - g_hi)
+    else:
+        s = lo
+    if s == 0.0:
+        raise SolverError(
+            "no step along the Newton direction lowers the energy",
+            load_step=load_step,
+            element=-1 if failure is None else failure.element,
+            residual=float(np.linalg.norm(ev[0])),
+        )
+    if at != s or trial[2] is None:
+        trial = _evaluate(evaluate, u + s * d, load_step)
+    return u + s * d, trial, np.linalg.norm(trial[0]), s * d

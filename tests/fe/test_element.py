@@ -51,6 +51,8 @@ def test_patch_test_homogeneous_deformation_is_reproduced():
         u[free] = u_free
         res = element.evaluate(u[pat.edof].reshape(-1, 8, 3), geo, prm, tangent=tangent)
         r = assemble.vector(pat, res.force)
+        if not tangent:
+            return r[free], r, None, (res, None)
         data = np.bincount(pat.scatter, res.tangent.ravel(), minlength=len(pat.indices))
         return r[free], r, assemble.extract(bl.ff, data), (res, data)
 
@@ -109,6 +111,8 @@ def test_nearly_incompressible_block_in_uniaxial_tension_matches_closed_form():
         u[free] = u_free
         res = element.evaluate(u[pat.edof].reshape(-1, 8, 3), geo, prm, tangent=tangent)
         r = assemble.vector(pat, res.force)
+        if not tangent:
+            return r[free], r, None, (res, None)
         data = np.bincount(pat.scatter, res.tangent.ravel(), minlength=len(pat.indices))
         return r[free], r, assemble.extract(bl.ff, data), (res, data)
 
