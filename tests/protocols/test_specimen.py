@@ -50,14 +50,17 @@ def test_tangent_matches_central_differences():
 
 
 def test_longitudinal_ligaments_of_c5_c6():
-    h = levels.level("C5-C6").height
+    lv = levels.level("C5-C6")
+    h = lv.height
     s = longitudinal_ligaments("C5-C6", h)
     assert s.names == ("ALL_C5_C6", "PLL_C5_C6")
     np.testing.assert_allclose(s.tension(np.zeros(6)), [1.8, 3.0])  # pretension, eq 19
     assert s.p1 == pytest.approx([0, 0, h])
-    # ALL in front of the disc, PLL behind it; each runs from below the disc to above it
+    # ALL in front of the disc, PLL behind it; each runs from below the disc to above its rim
+    # on that side (the domed disc is higher at the centre, h, than at its rims)
     assert s.origin[0, 0] > 0 > s.origin[1, 0]
-    assert np.all(s.origin[:, 2] < 0) and np.all(s.insertion[:, 2] > h)
+    assert np.all(s.origin[:, 2] < 0)
+    assert s.insertion[0, 2] > lv.anterior_height and s.insertion[1, 2] > lv.posterior_height
     # flexion (+y) stretches the PLL, extension the ALL
     flex = s.tension(np.array([0, 0, 0, 0, 3 * DEG, 0]))
     assert flex[1] > 3.0 and flex[0] < 1.8
