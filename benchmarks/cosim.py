@@ -18,7 +18,9 @@ the early transient of the thin cervical discs has a period of 4-5 ms, which 1 m
 only coarsely. Besides the difference of the peak stresses, the JSON gives the largest difference
 at any record (max_record_stress_diff_percent, relative to the level's peak) and, besides the
 flexion rotation of the issue, the largest difference of the antero-posterior and axial
-translations of the FE levels (max_fe_translation_diff_percent, relative to the level's largest).
+translations of the FE levels (max_fe_translation_diff_percent, relative to the level's largest);
+the rotation difference of every level (rotation_diff_percent_by_level) comes with the level's
+largest flexion rotation in the window (max_rotation_deg_by_level).
 """
 
 import argparse
@@ -60,10 +62,15 @@ def run(coupling, duration, fe=True, tight=False, record_every_s=1e-3):
     return result, wall, solves, factorizations
 
 
-def percent_diff(a, b):
-    """Largest difference of b from a, per level, relative to the level's largest |a| [%]."""
+def level_diffs(a, b):
+    """Largest difference of b from a of every level, relative to the level's largest |a| [%]."""
     scale = np.maximum(np.abs(a).max(axis=0), 1e-12)
-    return float((np.abs(b - a).max(axis=0) / scale).max() * 100)
+    return np.abs(b - a).max(axis=0) / scale * 100
+
+
+def percent_diff(a, b):
+    """The largest of :func:`level_diffs` [%]."""
+    return float(level_diffs(a, b).max())
 
 
 def main():
@@ -104,6 +111,12 @@ def main():
         "factorizations_tangent": factorizations,
         "solve_ratio_in_window": solves_ref / max(solves_tan_window, 1),
         "max_rotation_diff_percent": percent_diff(ref.rotation_deg(1), tan.rotation_deg(1)),
+        "rotation_diff_percent_by_level": dict(
+            zip(ref.levels, level_diffs(ref.rotation_deg(1), tan.rotation_deg(1)).round(3).tolist())
+        ),
+        "max_rotation_deg_by_level": dict(
+            zip(ref.levels, np.abs(ref.rotation_deg(1)).max(axis=0).round(5).tolist())
+        ),
         "max_fe_translation_diff_percent": max(
             percent_diff(ref.translation_m[:, fe, k], tan.translation_m[:, fe, k]) for k in (0, 2)
         ),
