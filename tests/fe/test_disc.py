@@ -267,3 +267,18 @@ def test_load_control_without_applied_load_balances_a_pretensioned_spring():
     sol = d.solve_load(np.zeros(6), spring=spring)
     assert sol.q[2] == pytest.approx(-pretension / (k_disc + k_spring), rel=1e-5)
     assert sol.wrench[2] == pytest.approx(pretension * k_disc / (k_disc + k_spring), rel=1e-5)
+
+
+def test_the_domed_cervical_disc_alone_follows_its_buckling_posterior_wall_in_extension():
+    # Moroney's 1.6 N m extension on 49 N preload: the posterior wall of the domed C5-C6
+    # buckles (an indefinite tangent); the solver without the energy descent failed here after
+    # halving load steps and substeps down to 16 x 16 (about 4.5 min), it converged to 1.2 N m
+    # (11.0 deg)
+    d = levels.build("C5-C6", viscous=False)
+    assert d.mesh.height == pytest.approx(6.01e-3)  # domed (Köken et al.)
+    load = np.array([0, 0, -49.0, 0, -1.6, 0])
+    sol = d.solve_load(load)
+    # equilibrium to the load-control tolerance (1e-6 of 1.6 N m, forces through the height)
+    np.testing.assert_allclose(sol.wrench[:3], -load[:3], atol=1e-6 * 1.6 / 6.01e-3)
+    np.testing.assert_allclose(sol.wrench[3:], -load[3:], atol=1e-6 * 1.6)
+    assert sol.q[4] < -11.0 * DEG
