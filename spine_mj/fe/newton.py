@@ -210,8 +210,10 @@ def _descend(evaluate: Evaluate, u, d, ev, load_step, max_trials: int = 16):
 
     The step s brackets a zero of the directional derivative of the energy,
     phi'(s) = r(u + s d) . d: it doubles while phi' < 0 (the energy still falls), halves towards
-    the last good step on an inverted element, and then interpolates linearly (regula falsi)
-    until |phi'(s)| <= 0.5 |phi'(0)| (the strong Wolfe curvature condition). Without it in
+    the last good step on an inverted element, and then interpolates linearly (regula falsi,
+    kept within the inner 80 % of the bracket: where phi' changes sharply, plain regula falsi
+    creeps from one end) until |phi'(s)| <= 0.5 |phi'(0)| (the strong Wolfe curvature
+    condition). Without it in
     ``max_trials`` trials, the largest step with phi' < 0 is taken. The first trial
     (s = 1) is evaluated with its tangent (near convergence it is the one accepted), any other
     for its residual only, and the accepted step then with its tangent.
@@ -244,7 +246,7 @@ def _descend(evaluate: Evaluate, u, d, ev, load_step, max_trials: int = 16):
         elif g_hi is None:
             s = 0.5 * (lo + hi)
         else:
-            s = lo + (hi - lo) * g_lo / (g_lo - g_hi)
+            s = lo + (hi - lo) * np.clip(g_lo / (g_lo - g_hi), 0.1, 0.9)
     else:
         s = lo
     if s == 0.0:

@@ -76,3 +76,17 @@ def test_no_energy_descent_is_a_solver_error_naming_the_load_step():
             _double_well()(u0, True),
             "3/8",
         )
+
+
+def test_the_energy_line_search_does_not_creep_along_a_steep_wall():
+    # energy -x + exp(50 (x - 1)): phi' is flat, then rises by 1e13 over one bracket; plain
+    # regula falsi would creep from the flat end and run out of trials at x ~ 0.8
+    def wall(u, tangent):
+        r = np.array([-1.0 + 50.0 * np.exp(50.0 * (u[0] - 1.0))])
+        k = sp.csr_matrix([[2500.0 * np.exp(50.0 * (u[0] - 1.0))]]) if tangent else None
+        return r, np.ones(1), k, None
+
+    u0 = np.zeros(1)
+    u, ev, *_ = newton._descend(wall, u0, np.array([0.1]), wall(u0, True), "1/1")
+    assert abs(ev[0][0]) <= 0.5  # |phi'(s)| <= 0.5 |phi'(0)|, phi'(0) = -0.1
+    assert ev[2] is not None
