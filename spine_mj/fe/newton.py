@@ -213,10 +213,9 @@ def _descend(evaluate: Evaluate, u, d, ev, load_step, max_trials: int = 16):
     the last good step on an inverted element, and then interpolates linearly (regula falsi,
     kept within the inner 80 % of the bracket: where phi' changes sharply, plain regula falsi
     creeps from one end) until |phi'(s)| <= 0.5 |phi'(0)| (the strong Wolfe curvature
-    condition). Without it in
-    ``max_trials`` trials, the largest step with phi' < 0 is taken. The first trial
-    (s = 1) is evaluated with its tangent (near convergence it is the one accepted), any other
-    for its residual only, and the accepted step then with its tangent.
+    condition). Without it in ``max_trials`` trials, the largest step with phi' < 0 is taken.
+    The first trial (s = 1) is evaluated with its tangent (near convergence it is the one
+    accepted), any other for its residual only, and the accepted step then with its tangent.
 
     Returns:
         (u + s d, evaluation there, its residual norm, s d).
