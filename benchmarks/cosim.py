@@ -98,6 +98,7 @@ def main():
     history = lambda r: r.elements["fe_discs"]["von_mises_peak_Pa"]  # noqa: E731
     fe = [ref.levels.index(name) for name in FE_LEVELS]
     stress = lambda r: history(r).max(axis=0)  # noqa: E731
+    rotation = level_diffs(ref.rotation_deg(1), tan.rotation_deg(1))
     out = {
         "backend": args.backend,
         "target_error": args.target_error,
@@ -110,10 +111,8 @@ def main():
         "fe_solves_tangent": solves_tan,
         "factorizations_tangent": factorizations,
         "solve_ratio_in_window": solves_ref / max(solves_tan_window, 1),
-        "max_rotation_diff_percent": percent_diff(ref.rotation_deg(1), tan.rotation_deg(1)),
-        "rotation_diff_percent_by_level": dict(
-            zip(ref.levels, level_diffs(ref.rotation_deg(1), tan.rotation_deg(1)).round(3).tolist())
-        ),
+        "max_rotation_diff_percent": float(rotation.max()),
+        "rotation_diff_percent_by_level": dict(zip(ref.levels, rotation.round(3).tolist())),
         "max_rotation_deg_by_level": dict(
             zip(ref.levels, np.abs(ref.rotation_deg(1)).max(axis=0).round(5).tolist())
         ),

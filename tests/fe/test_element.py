@@ -8,6 +8,23 @@ def _bind(m, prm):
     return element.Geometry(grad, wdet, wdet.sum(axis=1))
 
 
+def _free_evaluator(pat, geo, prm, u_fixed, free):
+    """newton.Evaluate on the DOFs ``free``, the others at u_fixed (read at every call)."""
+    bl = assemble.blocks(pat, free, free)
+
+    def evaluate(u_free, tangent):
+        u = u_fixed.ravel().copy()
+        u[free] = u_free
+        res = element.evaluate(u[pat.edof].reshape(-1, 8, 3), geo, prm, tangent=tangent)
+        r = assemble.vector(pat, res.force)
+        if not tangent:
+            return r[free], r, None, (res, None)
+        data = np.bincount(pat.scatter, res.tangent.ravel(), minlength=len(pat.indices))
+        return r[free], r, assemble.extract(bl.ff, data), (res, data)
+
+    return evaluate
+
+
 def _distorted_block():
     m = mesh.block_mesh(2e-3, 2e-3, 2e-3, nx=3, ny=3, nz=3)
     rng = np.random.default_rng(3)
@@ -44,18 +61,7 @@ def test_patch_test_homogeneous_deformation_is_reproduced():
     a = np.array([[1.05, 0.02, -0.01], [0.01, 0.97, 0.03], [-0.02, 0.01, 1.08]])
     exact = m.nodes @ (a - np.eye(3)).T
     free = (3 * np.flatnonzero(inner)[:, None] + np.arange(3)).ravel()
-    bl = assemble.blocks(pat, free, free)
-
-    def evaluate(u_free, tangent):
-        u = exact.ravel().copy()
-        u[free] = u_free
-        res = element.evaluate(u[pat.edof].reshape(-1, 8, 3), geo, prm, tangent=tangent)
-        r = assemble.vector(pat, res.force)
-        if not tangent:
-            return r[free], r, None, (res, None)
-        data = np.bincount(pat.scatter, res.tangent.ravel(), minlength=len(pat.indices))
-        return r[free], r, assemble.extract(bl.ff, data), (res, data)
-
+    evaluate = _free_evaluator(pat, geo, prm, exact, free)
     tol = newton.Tolerances(1e-10, 1e-9, 1e-15, 20)
     u_free, ev, it = newton.solve(evaluate, np.zeros(len(free)), tol)
     assert it >= 2
@@ -104,18 +110,7 @@ def test_nearly_incompressible_block_in_uniaxial_tension_matches_closed_form():
     fixed[bottom | top, 2] = True
     u0 = np.zeros_like(x)
     free = np.flatnonzero(~fixed.ravel())
-    bl = assemble.blocks(pat, free, free)
-
-    def evaluate(u_free, tangent):
-        u = u0.ravel().copy()
-        u[free] = u_free
-        res = element.evaluate(u[pat.edof].reshape(-1, 8, 3), geo, prm, tangent=tangent)
-        r = assemble.vector(pat, res.force)
-        if not tangent:
-            return r[free], r, None, (res, None)
-        data = np.bincount(pat.scatter, res.tangent.ravel(), minlength=len(pat.indices))
-        return r[free], r, assemble.extract(bl.ff, data), (res, data)
-
+    evaluate = _free_evaluator(pat, geo, prm, u0, free)
     tol = newton.Tolerances(1e-10, 1e-9, 1e-14, 30)
     u_free = np.zeros(len(free))
     for step in np.linspace(0.125, 1.0, 8):  # load stepping

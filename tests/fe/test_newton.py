@@ -30,18 +30,18 @@ def test_a_convex_problem_converges_quadratically_from_the_residual_line_search(
     assert it <= 6
 
 
-def _fold(x):
+def _fold(u, tangent):
     """Energy x^4 / 4 - x^2 / 2 + x / 2: one minimum (x = -1.19); |r| has a local minimum at
     x = 3^-1/2, where r = 0.115 and the tangent vanishes (a fold: no equilibrium there)."""
-    r = np.array([x[0] ** 3 - x[0] + 0.5])
-    return r, np.ones(1), sp.csr_matrix([[3 * x[0] ** 2 - 1]]), None
+    r = np.array([u[0] ** 3 - u[0] + 0.5])
+    return r, np.ones(1), sp.csr_matrix([[3 * u[0] ** 2 - 1]]) if tangent else None, None
 
 
 def test_a_stalled_residual_line_search_at_a_fold_goes_on_down_the_energy():
     # From 0.3 the Newton steps run into the fold, where plain Newton with a residual line
     # search stalls (r . du > 0 there: the steps climb the energy).
     root = min(np.roots([1, 0, -1, 0.5]).real)
-    u, ev, it = newton.solve(lambda x, tangent: _fold(x), np.array([0.3]), TOL)
+    u, ev, it = newton.solve(_fold, np.array([0.3]), TOL)
     assert u[0] == pytest.approx(root, abs=1e-9)
     assert ev[2].toarray()[0, 0] > 0  # stable
 
