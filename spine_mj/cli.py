@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 from spine_mj.errors import InputError, NumericalError, SpineError
-from spine_mj.fe import linsolve
+from spine_mj.fe import linsolve, overrides
 
 EXIT_INPUT = 2
 EXIT_NUMERICAL = 3
@@ -53,6 +53,7 @@ def _common(p: argparse.ArgumentParser) -> None:
         "--coupling", default="tangent", help="FE scheme: every-stage, regression, tangent"
     )
     linsolve.add_backend_argument(p, "--fe-backend")
+    overrides.add_set_argument(p, "--fe-set")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -94,6 +95,7 @@ def build_parser() -> argparse.ArgumentParser:
     fsu.add_argument("--fe-disc", action="store_true", help="co-simulated FE disc (slow)")
     fsu.add_argument("--coupling", default="tangent")
     linsolve.add_backend_argument(fsu, "--fe-backend")
+    overrides.add_set_argument(fsu, "--fe-set")
     fsu.add_argument("--json", action="store_true")
     fsu.set_defaults(run=_fsu)
     view = sub.add_parser("view", help="open the rerun recording of a run folder")
@@ -118,10 +120,25 @@ def _plugins() -> list:
     return mods
 
 
+def _fe_materials(args, levels: list[str], viscous: bool) -> tuple[dict | None, dict]:
+    """The FE discs' material tables with ``--fe-set`` made, and what changed (None, {} without)."""
+    if not args.fe_set:
+        return None, {}
+    if not levels:
+        raise InputError("--fe-set: applies with --fe-disc")
+    from spine_mj.fe import levels as fe_levels
+
+    table, changed = overrides.apply(fe_levels.materials(), args.fe_set, "--fe-set")
+    fe_levels.check_used(table, changed, levels, viscous=viscous, endplate=False, option="--fe-set")
+    return table, changed
+
+
 def _load(args):
+    """The spine of the options, and the FE disc constants changed by ``--fe-set``."""
     from spine_mj.model import load
 
-    return load(
+    table, changed = _fe_materials(args, args.fe_disc, viscous=True)
+    spine = load(
         args.region,
         preload_N=args.compression,
         ligaments=not args.no_ligaments,
@@ -129,7 +146,9 @@ def _load(args):
         fe_discs=tuple(args.fe_disc),
         coupling=args.coupling,
         fe_backend=args.fe_backend,
+        fe_materials=table,
     )
+    return spine, changed
 
 
 def _moment(args):
@@ -143,7 +162,8 @@ def _simulate(args) -> int:
     from spine_mj.protocols.simulate import SimulationError, simulate
 
     load = _moment(args)
-    spine = _load(args)
+    spine, changed = _load(args)
+    extra = {"fe_materials_set": changed} if changed else {}
     out = args.out or Path("out") / f"{args.region}-{args.mode}"
     if args.vtu_at:
         if "fe_discs" not in spine.elements:
@@ -160,9 +180,9 @@ def _simulate(args) -> int:
         )
     except SimulationError as err:
         if err.partial is not None and len(err.partial.time_s):
-            _write_run(err.partial, out)
+            _write_run(err.partial, out, extra)
         raise
-    _write_run(run, out)
+    _write_run(run, out, extra)
     print(_table(run))
     print(
         f"wrote {out}/summary.json, timeseries.csv, run.rrd ({run.steps} steps, {run.wall_s:.1f} s)"
@@ -170,12 +190,12 @@ def _simulate(args) -> int:
     return 0
 
 
-def _write_run(run, out: Path) -> None:
+def _write_run(run, out: Path, extra: dict) -> None:
     from spine_mj.results import write_summary, write_timeseries
     from spine_mj.viz.recording import write_recording
 
     out.mkdir(parents=True, exist_ok=True)
-    write_summary(run, out / "summary.json")
+    write_summary(run, out / "summary.json", extra)
     write_timeseries(run, out / "timeseries.csv")
     write_recording(run, out / "run.rrd")
 
@@ -200,7 +220,7 @@ def _table(run) -> str:
 def _rom(args) -> int:
     from spine_mj.protocols.rom import range_of_motion
 
-    spine = _load(args)
+    spine, changed = _load(args)
     ramp = 0.2 if args.ramp is None else args.ramp
     result = range_of_motion(
         spine,
@@ -214,7 +234,8 @@ def _rom(args) -> int:
         progress=not args.quiet and not args.json,
     )
     if args.json:
-        print(json.dumps(result.to_json(), indent=2))
+        extra = {"fe_materials_set": changed} if changed else {}
+        print(json.dumps(dict(result.to_json(), **extra), indent=2))
         return 0
     print(f"{result.region} {result.mode} {result.moment_Nm:g} N m (settled: {result.settled})")
     for level, deg in result.levels_deg.items():
@@ -258,8 +279,13 @@ def _fsu(args) -> int:
     from spine_mj.protocols.fsu import TABLE5, fsu_model
     from spine_mj.protocols.rom import range_of_motion
 
+    table, changed = _fe_materials(args, [args.level] if args.fe_disc else [], viscous=False)
     spine = fsu_model(
-        args.level, fe_disc=args.fe_disc, coupling=args.coupling, fe_backend=args.fe_backend
+        args.level,
+        fe_disc=args.fe_disc,
+        coupling=args.coupling,
+        fe_backend=args.fe_backend,
+        fe_materials=table,
     )
     rom = range_of_motion(spine, args.mode, args.moment, rate_tol_deg_s=0.2)
     out = {
@@ -275,6 +301,8 @@ def _fsu(args) -> int:
         out["seed_model_deg"], out["experiment_deg"] = ref
     if "fe_discs" in spine.elements:
         out.update(spine.elements["fe_discs"].counters()[args.level])
+    if changed:
+        out["fe_materials_set"] = changed
     if args.json:
         print(json.dumps(out, indent=2))
     else:

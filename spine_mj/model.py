@@ -96,6 +96,7 @@ def load(
     fe_discs: tuple[str, ...] = (),
     coupling: str = "tangent",
     fe_backend: str = "superlu",
+    fe_materials: dict | None = None,
 ) -> SpineModel:
     """Loads a spine region from the committed MJCF and binds its force elements.
 
@@ -112,6 +113,9 @@ def load(
         coupling: FE-call scheme of the FE discs: ``every-stage``, ``regression``, ``tangent``.
         fe_backend: sparse factorisation of the FE discs (``superlu``; ``pardiso`` with the
             optional pardiso extra, see :mod:`spine_mj.fe.linsolve`).
+        fe_materials: material tables of the FE discs in the layout of fe_materials.toml
+            (default: that file); e.g. ``spine_mj.fe.overrides.apply(levels.materials(),
+            ["annulus.cervical_c10_MPa=0.4"])[0]``.
 
     Returns:
         The :class:`SpineModel`.
@@ -139,6 +143,6 @@ def load(
         from spine_mj.coupling.spine_discs import bind_fe_discs
 
         elements["fe_discs"] = bind_fe_discs(
-            model, tuple(fe_discs), coupling=coupling, backend=fe_backend
+            model, tuple(fe_discs), coupling=coupling, backend=fe_backend, table=fe_materials
         )
     return SpineModel(region, anatomy, spec, model, elements)

@@ -74,9 +74,9 @@ def _peaks(run: Run, element: str) -> dict:
     return out
 
 
-def write_summary(run: Run, path: Path) -> None:
-    """Writes :func:`summary` as indented JSON."""
-    Path(path).write_text(json.dumps(summary(run), indent=2) + "\n")
+def write_summary(run: Run, path: Path, extra: dict | None = None) -> None:
+    """Writes :func:`summary` (and the entries of ``extra``, e.g. the run's options) as JSON."""
+    Path(path).write_text(json.dumps(dict(summary(run), **(extra or {})), indent=2) + "\n")
 
 
 def write_timeseries(run: Run, path: Path) -> None:

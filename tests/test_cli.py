@@ -27,6 +27,10 @@ def run_cli(*args):
         (["view", "/nonexistent/folder"], "no recording"),
         (["simulate", "--fe-disc", "C5-C6", "--fe-backend", "mumps"], "backend"),
         (["fsu", "--fe-disc", "--fe-backend", "mumps"], "backend"),
+        (["simulate", "--fe-set", "annulus.c10_MPa=1"], "--fe-set: applies with --fe-disc"),
+        (["rom", "--fe-disc", "C5-C6", "--fe-set", "annulus.c10_MPa=1"], "has no effect here"),
+        (["fsu", "--fe-set", "annulus.cervical_c10_MPa=1"], "--fe-set: applies with --fe-disc"),
+        (["fsu", "--fe-disc", "--fe-set", "annulus.c10=1"], "no entry 'c10'"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(args, field):
@@ -95,6 +99,21 @@ def test_simulate_writes_summary_timeseries_and_recording(tmp_path, capsys):
     assert summary["mode"] == "flexion" and summary["steps"] == 500
     assert (out / "timeseries.csv").read_text().startswith("time_s,L1-L2_rx_deg")
     assert (out / "run.rrd").stat().st_size > 10_000
+
+
+def test_simulate_records_the_fe_constants_it_changed(tmp_path, capsys):
+    out = tmp_path / "run"
+    argv = ["simulate", "--region", "lumbar", "--fe-disc", "L4-L5", "--duration", "0.004"]
+    argv += ["--no-ligaments", "--no-contacts", "--quiet", "--out", str(out)]
+    assert main([*argv, "--fe-set", "annulus.c10_MPa=0.35"]) == 0
+    capsys.readouterr()
+    changed = json.loads((out / "summary.json").read_text())
+    assert changed["fe_materials_set"] == {"annulus.c10_MPa": 0.35}
+    assert main(argv) == 0
+    packaged = json.loads((out / "summary.json").read_text())
+    assert "fe_materials_set" not in packaged
+    stress = [s["fe_discs"]["L4-L5"]["peak_von_mises_MPa"] for s in (changed, packaged)]
+    assert stress[0] != pytest.approx(stress[1], rel=1e-6)
 
 
 def test_view_without_display_explains(tmp_path, capsys, monkeypatch):

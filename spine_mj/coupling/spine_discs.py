@@ -38,13 +38,15 @@ def bind_fe_discs(
     viscous: bool = True,
     check_every_s: float | None = None,
     backend: str = "superlu",
+    table: dict | None = None,
 ) -> FeDiscs:
     """FE discs (``spine_mj.fe.levels.build``) glued between the reference sites of ``levels``.
 
     The FE disc keeps its validated geometry (``fe_disc_levels.csv``); where its height differs
     from the distance of the MJCF reference sites, its slave point P1 is placed along the disc
     axis from the master site (``slave_offset``), so the wrench acts where the FE says.
-    ``backend`` is the discs' sparse factorisation (:mod:`spine_mj.fe.linsolve`).
+    ``backend`` is the discs' sparse factorisation (:mod:`spine_mj.fe.linsolve`); ``table``
+    their material tables in the layout of fe_materials.toml (default: that file).
     """
     known = fe_levels.levels()
     unknown = [lv for lv in levels if lv not in known]
@@ -56,7 +58,12 @@ def bind_fe_discs(
         raise InputError(f"coupling: expected one of {', '.join(SCHEMES)}, got {coupling!r}")
     discs = [
         fe_levels.build(
-            lv, refinement=refinement, viscous=viscous, tol=COUPLED_TOLERANCES, backend=backend
+            lv,
+            refinement=refinement,
+            viscous=viscous,
+            tol=COUPLED_TOLERANCES,
+            backend=backend,
+            table=table,
         )
         for lv in levels
     ]

@@ -25,7 +25,7 @@ import numpy as np
 from scipy import optimize
 
 from spine_mj.errors import InputError, NumericalError
-from spine_mj.fe import disc, levels, linsolve, validation
+from spine_mj.fe import disc, levels, linsolve, overrides, validation
 
 CALIBRATION_FILE = "fe_calibration.toml"
 FAILED_RESIDUAL = 3.0
@@ -301,6 +301,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     )
     p.add_argument("--max-iterations", type=int, default=10, help="least-squares steps")
     linsolve.add_backend_argument(p)
+    overrides.add_set_argument(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run, func=run)
     return p
@@ -330,8 +331,12 @@ def run(args: argparse.Namespace) -> int:
         vals = np.array2string(values, precision=4)
         print(f"evaluation {n}: {vals} score {s:.4f}", file=sys.stderr)
 
+    table, changed = overrides.apply(levels.materials(), args.set)
+    level = "C5-C6" if args.target == "table2" else "L4-L5"
+    levels.check_used(table, changed, [level], viscous=False, endplate=False)
     result = calibrate(
         target=args.target,
+        table=table,
         residuals=_residuals(args.target, ligaments=not args.no_ligaments, backend=args.backend),
         max_iterations=args.max_iterations,
         progress=progress,
@@ -340,10 +345,13 @@ def run(args: argparse.Namespace) -> int:
         report(result),
         target=args.target,
         ligaments=args.target == "table2" and not args.no_ligaments,
+        materials_set=changed,
     )
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
+    if changed:
+        print(overrides.describe(changed))
     for key, v in out["parameters"].items():
         print(f"{key}: {v['start']:.4g} -> {v['calibrated']:.4g}  (bounds {v['bounds']})")
     print(f"{'case':>16} {'start':>8} {'calibrated':>10} {'experiment':>10}")

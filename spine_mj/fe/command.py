@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from spine_mj.errors import InputError
-from spine_mj.fe import export, levels, linsolve, stress
+from spine_mj.fe import export, levels, linsolve, overrides, stress
 from spine_mj.units import DEG, KPA, MM, MPA
 
 MODES = {
@@ -44,6 +44,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--layers", type=int, default=8, help="element layers in height")
     p.add_argument("--endplate", action="store_true", help="add the 0.5 mm endplate layers")
     linsolve.add_backend_argument(p)
+    overrides.add_set_argument(p)
     p.add_argument("--vtu", metavar="PATH", help="write the solution as a .vtu file")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run, func=run)
@@ -89,6 +90,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--preload {args.preload}: expected a compressive force >= 0 N")
     if args.refinement < 1 or args.layers < 1:
         raise InputError("--refinement and --layers: expected integers >= 1")
+    table, changed = overrides.apply(levels.materials(), args.set)
+    levels.check_used(table, changed, [args.level], viscous=False, endplate=args.endplate)
     t0 = time.perf_counter()
     d = levels.build(
         args.level,
@@ -98,6 +101,7 @@ def run(args: argparse.Namespace) -> int:
         prepressure=args.prepressure * KPA,
         viscous=False,
         backend=args.backend,
+        table=table,
     )
     sol = _solve(args, d)
     st = stress.element_stress(sol.fields, d.params)
@@ -111,6 +115,7 @@ def run(args: argparse.Namespace) -> int:
         "nucleus_pressure_MPa": stress.nucleus_pressure(st, d.mesh, d.geometry.volume) / MPA,
         "newton_iterations": sol.newton_iterations,
         "wall_time_s": time.perf_counter() - t0,
+        "materials_set": changed,
     }
     if args.vtu:
         export.write_vtu(args.vtu, d, sol)

@@ -168,8 +168,7 @@ def disc_params(
         table: material tables (default: fe_materials.toml).
         prepressure: nucleus pre-pressure [Pa].
         cervical: a cervical disc: the [annulus], [nucleus] and [fibres] entries
-            cervical_<key> replace <key>; otherwise (lumbar) the [fibres] entries lumbar_<key>
-            do.
+            cervical_<key> replace <key>; otherwise (lumbar) the entries lumbar_<key> do.
 
     Returns:
         element.Params.
@@ -177,8 +176,8 @@ def disc_params(
     t = materials() if table is None else table
     ne = len(m.hexes)
     an, nu_, fb, ep = t["annulus"], t["nucleus"], t["fibres"], t["endplate"]
-    if cervical:
-        an, nu_ = _region(an, "cervical_"), _region(nu_, "cervical_")
+    prefix = _prefix(cervical)
+    an, nu_ = _region(an, prefix), _region(nu_, prefix)
     a_c10, a_c01 = an["c10_MPa"] * MPA, an["c01_MPa"] * MPA
     a_k = 2 * (a_c10 + a_c01) / (1 - 2 * an["poisson_1"])
     n_c10, n_c01, n_k = nu_["c10_MPa"] * MPA, nu_["c01_MPa"] * MPA, nu_["bulk_modulus_MPa"] * MPA
@@ -190,7 +189,7 @@ def disc_params(
     nuc, plate = m.element_sets["nucleus"], m.element_sets.get("endplate", np.zeros(0, int))
     c10[nuc], c01[nuc], kappa[nuc], p0[nuc] = n_c10, n_c01, n_k, prepressure
     c10[plate], c01[plate], kappa[plate] = e_c10, e_c01, e_k
-    fb = _region(fb, "cervical_" if cervical else "lumbar_")
+    fb = _region(fb, prefix)
     frac, modulus, direction, ratio = _fibres(m, fb)
     law = fb.get("law", "linear")
     if law not in FIBRE_LAWS:
@@ -211,6 +210,80 @@ def disc_params(
         fibre_scale=ratio,
         fibre_curves=tuple(curves[r] for r in FIBRE_REGIONS),
     )
+
+
+def _prefix(cervical: bool) -> str:
+    """Prefix of the entries that replace the common ones of [annulus], [nucleus], [fibres]."""
+    return "cervical_" if cervical else "lumbar_"
+
+
+REGIONAL_SECTIONS = ("annulus", "nucleus", "fibres")
+"""Sections whose entries cervical_<key> / lumbar_<key> replace <key> for those levels."""
+
+
+def unused_reason(
+    table: dict, key: str, name: str, *, viscous: bool, endplate: bool, prepressure: bool = False
+) -> str | None:
+    """Why the entry ``section.entry`` does not change the disc of level ``name`` (None: it does).
+
+    Follows :func:`disc_params` and :func:`build`: regional entries (``cervical_<key>``
+    replaces ``<key>`` at the cervical levels, ``lumbar_<key>`` at the lumbar ones), the fibre
+    law's own entries, and the sections a solve reads (``viscous``, ``endplate``, and the
+    lumbar pre-pressure with ``prepressure``).
+    """
+    section, _, entry = key.partition(".")
+    if section == "cylinder":
+        return "[cylinder] is the co-simulation test cylinder's material (spine-mj cylinder)"
+    if section == "prepressure" and not prepressure:
+        return "the lumbar pre-pressure is that of disc-tables --table compression"
+    if section == "viscoelastic" and not viscous:
+        return "the solve is quasi-static (no viscoelasticity)"
+    if section == "endplate" and not endplate:
+        return "the disc has no endplate layers (--endplate adds them)"
+    if section not in REGIONAL_SECTIONS:
+        return None
+    cervical = not level(name).lumbar
+    mine, other = _prefix(cervical), _prefix(not cervical)
+    kind = "cervical" if cervical else "lumbar"
+    if entry.startswith(other):
+        return f"{name} is a {kind} level; {entry} is for the {other[:-1]} levels"
+    if not entry.startswith(mine) and mine + entry in table[section]:
+        return f"{name} uses {section}.{mine}{entry} instead"
+    base = entry.removeprefix(mine)
+    if section == "fibres":
+        law = _region(table["fibres"], mine).get("law", "linear")
+        tabulated_only = ("curves_file", "anterior_limit_deg", "posterior_limit_deg")
+        if (law == "linear" and base in tabulated_only) or (
+            law == "tabulated" and base == "outer_modulus_MPa"
+        ):
+            return f"fibres.law is {law!r} at {name}"
+    return None
+
+
+def check_used(
+    table: dict,
+    keys,
+    names,
+    *,
+    viscous: bool,
+    endplate: bool,
+    prepressure: bool = False,
+    option: str = "--set",
+) -> None:
+    """Raise if an entry of ``keys`` changes none of the discs of the levels ``names``.
+
+    Raises:
+        InputError: naming the entry and why it has no effect (:func:`unused_reason`).
+    """
+    for key in keys:
+        reasons = [
+            unused_reason(
+                table, key, n, viscous=viscous, endplate=endplate, prepressure=prepressure
+            )
+            for n in names
+        ]
+        if all(reasons):
+            raise InputError(f"{option} {key}: has no effect here: {reasons[0]}")
 
 
 def _region(tab: dict, prefix: str) -> dict:
@@ -352,5 +425,12 @@ def cylinder(
     return disc.Disc(m, prm, backend=backend)
 
 
-LUMBAR_PREPRESSURE = 70.0 * KPA
-"""Nucleus pre-pressure of the seed's lumbar compression case [Pa] (fe_materials.toml)."""
+def lumbar_prepressure(table: dict | None = None) -> float:
+    """Nucleus pre-pressure of the seed's lumbar compression case [Pa].
+
+    fe_materials.toml [prepressure] lumbar_kPa (or that entry of ``table``).
+    """
+    value = (materials() if table is None else table)["prepressure"]["lumbar_kPa"]
+    if not value >= 0:
+        raise InputError(f"{MATERIALS_FILE} [prepressure] lumbar_kPa = {value!r}: expected >= 0")
+    return value * KPA

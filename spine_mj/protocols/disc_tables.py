@@ -15,17 +15,24 @@ import json
 import numpy as np
 
 from spine_mj.errors import InputError
-from spine_mj.fe import calibration, levels, linsolve, validation
+from spine_mj.fe import calibration, levels, linsolve, overrides, validation
 from spine_mj.protocols.specimen import longitudinal_ligaments
 
 TABLES = ("1", "2", "compression")
 
 
 def table2_rows(
-    ligaments: bool = True, level: str = "C5-C6", backend: str = "superlu", endplate: bool = False
+    ligaments: bool = True,
+    level: str = "C5-C6",
+    backend: str = "superlu",
+    endplate: bool = False,
+    table: dict | None = None,
 ) -> list[dict]:
-    """Table 2 rows (:func:`spine_mj.fe.validation.table2`) of the packaged disc of ``level``."""
-    d = levels.build(level, viscous=False, backend=backend, endplate=endplate)
+    """Table 2 rows (:func:`spine_mj.fe.validation.table2`) of the disc of ``level``.
+
+    ``table``: material tables in the layout of fe_materials.toml (default: that file).
+    """
+    d = levels.build(level, viscous=False, backend=backend, endplate=endplate, table=table)
     spring = longitudinal_ligaments(level, d.mesh.height) if ligaments else None
     return validation.table2(d, spring=spring)
 
@@ -53,6 +60,7 @@ def register(subparsers) -> argparse.ArgumentParser:
         "--endplate", action="store_true", help="table 2: with the 0.5 mm endplate layers"
     )
     linsolve.add_backend_argument(p)
+    overrides.add_set_argument(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=run, func=run)
     return p
@@ -66,17 +74,33 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--no-ligaments: applies to --table 2, not {args.table}")
     if args.endplate and args.table != "2":
         raise InputError(f"--endplate: applies to --table 2, not {args.table}")
+    table, changed = overrides.apply(levels.materials(), args.set)
+    levels.check_used(
+        table,
+        changed,
+        ["C5-C6" if args.table == "2" else "L4-L5"],
+        viscous=False,
+        endplate=args.endplate,
+        prepressure=args.table == "compression",
+    )
     if args.table == "1":
-        d = levels.build("L4-L5", viscous=False, backend=args.backend)
+        d = levels.build("L4-L5", viscous=False, backend=args.backend, table=table)
         out = {"table": "1", "rows": validation.table1(d)}
     elif args.table == "compression":
         d = levels.build(
-            "L4-L5", viscous=False, prepressure=levels.LUMBAR_PREPRESSURE, backend=args.backend
+            "L4-L5",
+            viscous=False,
+            prepressure=levels.lumbar_prepressure(table),
+            backend=args.backend,
+            table=table,
         )
         out = {"table": "compression", "rows": [validation.compression(d)]}
     else:
         rows = table2_rows(
-            ligaments=not args.no_ligaments, backend=args.backend, endplate=args.endplate
+            ligaments=not args.no_ligaments,
+            backend=args.backend,
+            endplate=args.endplate,
+            table=table,
         )
         seed = "seed_with_endplate" if args.endplate else "seed_without_endplate"
         out = {
@@ -87,9 +111,12 @@ def run(args: argparse.Namespace) -> int:
             "score": mean_abs_log([r["model"] for r in rows], [r["moroney"] for r in rows]),
             "score_seed": mean_abs_log([r[seed] for r in rows], [r["moroney"] for r in rows]),
         }
+    out["materials_set"] = changed
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
+    if changed:
+        print(overrides.describe(changed))
     rows = out["rows"]
     keys = list(rows[0])
     print(" ".join(f"{k:>16}" for k in keys))

@@ -47,9 +47,18 @@ def fsu_anatomy(level: str) -> Anatomy:
 
 
 def fsu_model(
-    level: str, *, fe_disc: bool = False, coupling: str = "tangent", fe_backend: str = "superlu"
+    level: str,
+    *,
+    fe_disc: bool = False,
+    coupling: str = "tangent",
+    fe_backend: str = "superlu",
+    fe_materials: dict | None = None,
 ) -> SpineModel:
-    """The functional spinal unit of ``level`` ready to simulate (``fe_backend``: FE solver)."""
+    """The functional spinal unit of ``level`` ready to simulate.
+
+    ``fe_backend``: the FE disc's solver; ``fe_materials``: its material tables (layout of
+    fe_materials.toml, default that file).
+    """
     anatomy = fsu_anatomy(level)
     pair = {s.name for s in anatomy.segments}
     spec = build_spec(anatomy, ligaments=False, contacts=False)
@@ -76,6 +85,7 @@ def fsu_model(
             viscous=False,
             check_every_s=0.05,
             backend=fe_backend,
+            table=fe_materials,
         )
     else:
         elements["bushings"] = Bushings.bind(model, load_bushings(anatomy.region).select([level]))

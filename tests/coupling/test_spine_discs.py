@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from spine_mj.errors import InputError
+from spine_mj.fe import levels, overrides
 from spine_mj.model import load
 from spine_mj.protocols.loads import PureMoment
 from spine_mj.protocols.simulate import simulate
@@ -21,6 +22,14 @@ def test_fe_disc_replaces_the_bushing_of_its_level():
     assert fe["peak_von_mises_MPa"] > 0
     # the FE disc resists flexion: the moment on the superior body opposes the load
     assert run.elements["fe_discs"]["moment_Nm"][-1, 0, 1] < 0
+
+
+def test_fe_materials_reach_the_discs():
+    table, _ = overrides.apply(levels.materials(), ["annulus.c10_MPa=0.35"])
+    spine = load("lumbar", ligaments=False, contacts=False, fe_discs=("L4-L5",), fe_materials=table)
+    prm = spine.elements["fe_discs"].schemes[0].disc.params
+    annulus = prm.fibre_fraction > 0
+    assert prm.c10[annulus] == pytest.approx(0.35e6)
 
 
 @pytest.mark.parametrize(

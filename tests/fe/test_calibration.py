@@ -142,6 +142,15 @@ def test_cli_table2_fits_moroney_specimen_with_its_ligaments(monkeypatch, capsys
     assert json.loads(capsys.readouterr().out)["ligaments"] is False
     assert seen["residuals"].func is calibration.table2_residuals
     assert seen["residuals"].keywords == {"backend": "superlu"}
+    assert main(["calibrate-disc", "--set", "annulus.cervical_c01_MPa=0.01", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["materials_set"] == {
+        "annulus.cervical_c01_MPa": 0.01
+    }
+    assert seen["table"]["annulus"]["cervical_c01_MPa"] == 0.01
+    assert (
+        main(["calibrate-disc", "--target", "table1", "--set", "annulus.cervical_c01_MPa=0"]) == 2
+    )
+    assert "L4-L5 is a lumbar level" in capsys.readouterr().err
 
 
 def test_cli_bad_option_is_one_line_and_exit_2(capsys):

@@ -67,6 +67,17 @@ def test_load_control_with_preload(capsys):
     assert out["translation_mm"][2] < 0
 
 
+def test_set_changes_a_constant_for_the_run(capsys):
+    argv = ["disc", "--level", "C5-C6", "--rotate", "flexion=1", "--layers", "2", "--json"]
+    assert command.run(_parse(argv)) == 0
+    packaged = json.loads(capsys.readouterr().out)
+    assert packaged["materials_set"] == {}
+    assert command.run(_parse([*argv, "--set", "annulus.cervical_c10_MPa=0.3"])) == 0
+    soft = json.loads(capsys.readouterr().out)
+    assert soft["materials_set"] == {"annulus.cervical_c10_MPa": 0.3}
+    assert 0 < -soft["moment_Nm"][1] < 0.9 * -packaged["moment_Nm"][1]
+
+
 @pytest.mark.parametrize(
     ("argv", "match"),
     [
@@ -77,6 +88,9 @@ def test_load_control_with_preload(capsys):
         (["--level", "L9-L10", "--rotate", "flexion=1"], "L9-L10"),
         (["--rotate", "flexion=1", "--preload", "-5"], "preload"),
         (["--rotate", "flexion=1", "--backend", "umfpack"], "backend = 'umfpack'"),
+        (["--rotate", "flexion=1", "--set", "annulus.c10=1"], "no entry 'c10'"),
+        (["--rotate", "flexion=1", "--set", "annulus.c10_MPa=-1"], "annulus"),
+        (["--rotate", "flexion=1", "--set", "fibres.inner_angle_deg=40"], "lumbar_inner_angle"),
     ],
 )
 def test_bad_input_raises_input_error(argv, match):

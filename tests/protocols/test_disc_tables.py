@@ -19,8 +19,9 @@ def test_table2_json_scores_model_and_seed(monkeypatch, capsys):
     ]  # fmt: skip
     seen = {}
 
-    def fake(ligaments=True, backend="superlu", endplate=False):
+    def fake(ligaments=True, backend="superlu", endplate=False, table=None):
         seen["ligaments"], seen["backend"], seen["endplate"] = ligaments, backend, endplate
+        seen["table"] = table
         return rows
 
     monkeypatch.setattr(disc_tables, "table2_rows", fake)
@@ -37,6 +38,10 @@ def test_table2_json_scores_model_and_seed(monkeypatch, capsys):
     out = json.loads(capsys.readouterr().out)
     assert seen["endplate"] is True and out["endplate"] is True
     assert out["score_seed"] == pytest.approx(disc_tables.mean_abs_log([6.188, 6.532], [7.02, 4.8]))
+    assert out["materials_set"] == {}
+    assert main(["disc-tables", "--set", "fibres.outer_angle_deg=35"]) == 0
+    assert "materials set: fibres.outer_angle_deg = 35.0\n" in capsys.readouterr().out
+    assert seen["table"]["fibres"]["outer_angle_deg"] == 35.0
 
 
 def test_compression_table_runs_the_lumbar_disc(capsys):
@@ -54,6 +59,19 @@ def test_compression_table_runs_the_lumbar_disc(capsys):
         (
             ["--table", "compression", "--endplate"],
             "--endplate: applies to --table 2, not compression",
+        ),
+        (
+            ["--set", "fibres.angle=3"],
+            "--set 'fibres.angle=3': fe_materials.toml [fibres] has no entry 'angle'; expected "
+            "one of ['anterior_limit_deg', 'cervical_volume_fraction_1', 'curves_file', "
+            "'inner_angle_deg', 'inner_to_outer_ratio_1', 'law', 'law_source', "
+            "'lumbar_inner_angle_deg', 'outer_angle_deg', 'outer_modulus_MPa', "
+            "'posterior_limit_deg', 'source', 'spacing_mm', 'volume_fraction_1']",
+        ),
+        (
+            ["--set", "annulus.c10_MPa=1"],
+            "--set annulus.c10_MPa: has no effect here: C5-C6 uses annulus.cervical_c10_MPa "
+            "instead",
         ),
         (
             ["--table", "compression", "--backend", "mumps"],
