@@ -2,6 +2,7 @@
 
 Run: python benchmarks/cosim.py [--json] [--quick] [--window S] [--tight] [--wall-only N]
        [--backend superlu|pardiso] [--target-error E] [--record-every S]
+       [--fe-set SECTION.ENTRY=VALUE ...]
 Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7, records every
 1 ms. The every-stage reference and the tangent scheme are compared over the reference window
 (--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
@@ -20,7 +21,9 @@ at any record (max_record_stress_diff_percent, relative to the level's peak) and
 flexion rotation of the issue, the largest difference of the antero-posterior and axial
 translations of the FE levels (max_fe_translation_diff_percent, relative to the level's largest);
 the rotation difference of every level (rotation_diff_percent_by_level) comes with the level's
-largest flexion rotation in the window (max_rotation_deg_by_level).
+largest flexion rotation in the window (max_rotation_deg_by_level). --fe-set changes a constant
+of the FE discs (spine_mj/data/fe_materials.toml) in every run, e.g.
+--fe-set fibres.inner_angle_deg=45.
 """
 
 import argparse
@@ -30,16 +33,23 @@ import time
 import numpy as np
 
 import spine_mj as sm
+from spine_mj.errors import InputError
+from spine_mj.fe import levels, overrides
 
 FE_LEVELS = ("C5-C6", "C6-C7")
 BACKEND = "superlu"
 TARGET_ERROR = None
+FE_MATERIALS = None
 
 
 def run(coupling, duration, fe=True, tight=False, record_every_s=1e-3):
     """One cervical flexion run: result, wall time [s], FE solves and factorisations."""
     spine = sm.load(
-        "cervical", fe_discs=FE_LEVELS if fe else (), coupling=coupling, fe_backend=BACKEND
+        "cervical",
+        fe_discs=FE_LEVELS if fe else (),
+        coupling=coupling,
+        fe_backend=BACKEND,
+        fe_materials=FE_MATERIALS,
     )
     if TARGET_ERROR is not None and fe and coupling == "tangent":
         for scheme in spine.elements["fe_discs"].schemes:
@@ -74,7 +84,7 @@ def percent_diff(a, b):
 
 
 def main():
-    global BACKEND, TARGET_ERROR
+    global BACKEND, TARGET_ERROR, FE_MATERIALS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--quick", action="store_true")
@@ -84,10 +94,19 @@ def main():
     parser.add_argument("--backend", default=BACKEND, help="FE sparse solver")
     parser.add_argument("--target-error", type=float, default=None, help="tangent target error")
     parser.add_argument("--record-every", type=float, default=1e-3, help="window records [s]")
+    overrides.add_set_argument(parser, "--fe-set")
     args = parser.parse_args()
     BACKEND, TARGET_ERROR = args.backend, args.target_error
+    try:
+        FE_MATERIALS, changed = overrides.apply(levels.materials(), args.fe_set, "--fe-set")
+        levels.check_used(
+            FE_MATERIALS, changed, FE_LEVELS, viscous=True, endplate=False, option="--fe-set"
+        )
+    except InputError as err:
+        parser.error(str(err))
     if args.wall_only > 0:
-        report(walls(args.wall_only, 0.02 if args.quick else 0.4), args.json)
+        out = walls(args.wall_only, 0.02 if args.quick else 0.4)
+        report(dict(out, fe_materials_set=changed), args.json)
         return
     window, duration = (2e-3, 0.02) if args.quick else (0.4, 0.4)
     window = min(args.window, duration) if args.window else window
@@ -102,6 +121,7 @@ def main():
     out = {
         "backend": args.backend,
         "target_error": args.target_error,
+        "fe_materials_set": changed,
         "reference_window_s": window,
         "record_every_s": args.record_every,
         "duration_s": duration,
