@@ -90,15 +90,11 @@ def solve(
             return u0, _evaluate(evaluate, u0, load_step), chords
     ev = _evaluate(evaluate, u0, load_step)
     u = u0
-    du = np.full(1, np.inf)
     norm = np.linalg.norm(ev[0])
+    if norm <= 0.01 * _force_limit(ev, tol):
+        return u, ev, chords
     energy = False
     for it in range(1, tol.max_iter + 1):
-        limit = _force_limit(ev, tol)
-        if it > 1 and norm <= limit and np.abs(du).max() <= tol.disp_atol:
-            return u, ev, chords + it - 1
-        if it == 1 and norm <= 0.01 * limit:
-            return u, ev, chords
         du = -(linear(ev[2], ev[0]) if linear else linsolve.factorize(ev[2], backend)(ev[0]))
         slope = ev[0] @ du
         if not energy:
@@ -110,6 +106,8 @@ def solve(
             u, ev, norm, du = step
         if not np.isfinite(norm):
             raise SolverError("non-finite residual", load_step=load_step, element=-1, residual=norm)
+        if norm <= _force_limit(ev, tol) and np.abs(du).max() <= tol.disp_atol:
+            return u, ev, chords + it
     raise SolverError(
         f"Newton did not converge in {tol.max_iter} iterations",
         load_step=load_step,

@@ -46,6 +46,12 @@ def test_a_stalled_residual_line_search_at_a_fold_goes_on_down_the_energy():
     assert ev[2].toarray()[0, 0] > 0  # stable
 
 
+def test_the_last_allowed_step_is_checked_for_convergence():
+    _, _, needed = newton.solve(_double_well(), np.array([1.4, 0.3]), TOL)
+    exact = newton.Tolerances(TOL.force_rtol, TOL.force_floor, TOL.disp_atol, needed)
+    assert newton.solve(_double_well(), np.array([1.4, 0.3]), exact)[2] == needed
+
+
 def test_the_energy_line_search_expands_a_short_step_and_stops_at_phi_prime_zero():
     calls = []
     u0 = np.array([0.1, 0.0])
