@@ -250,6 +250,8 @@ def unused_reason(
     if not entry.startswith(mine) and mine + entry in table[section]:
         return f"{name} uses {section}.{mine}{entry} instead"
     base = entry.removeprefix(mine)
+    if section == "fibres" and base == "spacing_mm":
+        return "the smeared fibres use the volume fraction; the spacing only documents the rebar"
     if section == "fibres":
         law = _region(table["fibres"], mine).get("law", "linear")
         tabulated_only = ("curves_file", "anterior_limit_deg", "posterior_limit_deg")

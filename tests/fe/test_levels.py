@@ -28,6 +28,7 @@ def test_the_lumbar_prepressure_comes_from_the_tables():
         ("endplate.young_MPa", "C5-C6", "no endplate layers"),
         ("prepressure.lumbar_kPa", "L4-L5", "disc-tables --table compression"),
         ("cylinder.young_MPa", "C5-C6", "spine-mj cylinder"),
+        ("fibres.spacing_mm", "L4-L5", "only documents the rebar"),
     ],
 )
 def test_entries_without_effect_say_why(key, name, reason):
