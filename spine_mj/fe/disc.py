@@ -327,14 +327,12 @@ class Disc:
         if m == 0 or sol.predictor is None or sol.dt is None:
             return np.zeros((m, 6))
         kff, kfu = sol.predictor
-        ne = len(self.mesh.hexes)
-        g = self.geometry.grad.reshape(-1, 8, 3)
         f = sol.fields.F.reshape(-1, 3, 3)
         w = self.geometry.wdet.reshape(-1, 1)
         out = np.zeros((m, 6))
         for i, tau in enumerate(self.prony.tau):  # Prony terms (one or a few)
             rate = -self.state.history[i].reshape(-1, 6) / tau
-            r = assemble.vector(self.pattern, element.nodal_forces(f, rate * w, g, ne))
+            r = assemble.vector(self.pattern, element.nodal_forces(f, rate * w, self.geometry))
             x = self._linear(kff, r[self.free])
             out[i] = self._wrench(sol.q, r[self.up_dofs] - kfu.T @ x)
         return out

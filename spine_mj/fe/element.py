@@ -8,6 +8,7 @@ kappa -> infinity.
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -30,6 +31,12 @@ class Geometry:
     grad: np.ndarray
     wdet: np.ndarray
     volume: np.ndarray
+
+    @functools.cached_property
+    def grad_rows(self) -> np.ndarray:
+        """dN_a/dX_J per element as rows a, columns (Gauss point, J): shape (e, 8, 24)."""
+        ne = len(self.grad)
+        return np.ascontiguousarray(self.grad.transpose(0, 2, 1, 3).reshape(ne, 8, 24))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -123,20 +130,21 @@ def strain_displacement(F: np.ndarray, g: np.ndarray) -> np.ndarray:
     return b.reshape(len(F), 6, 24)
 
 
-def nodal_forces(F: np.ndarray, sw: np.ndarray, g: np.ndarray, ne: int) -> np.ndarray:
+def nodal_forces(F: np.ndarray, sw: np.ndarray, geo: Geometry) -> np.ndarray:
     """B0^T s summed over the Gauss points, shape (e, 24), without forming B0.
 
     B0^T s = (F S)_kJ G_aJ for node a and direction k: the first Piola-Kirchhoff stress F S
-    (here weighted) contracted with the shape-function gradients.
+    (here weighted) contracted with the shape-function gradients, summed over the Gauss points
+    and J in one (8 x 24) (24 x 3) product per element.
 
     Args:
         F: deformation gradients (P, 3, 3), P = 8 e.
         sw: Voigt stress-like quantity times the Gauss weight (P, 6).
-        g: reference shape-function gradients (P, 8, 3).
-        ne: number of elements e.
+        geo: the elements' reference geometry.
     """
-    pk = F @ material.tensor(sw)
-    return (g @ pk.transpose(0, 2, 1)).reshape(ne, 8, 24).sum(axis=1)
+    ne = len(geo.grad)
+    pk = (F @ material.tensor(sw)).reshape(ne, 8, 3, 3).transpose(0, 2, 1, 3).reshape(ne, 3, 24)
+    return (geo.grad_rows @ pk.transpose(0, 2, 1)).reshape(ne, 24)
 
 
 def evaluate(
@@ -216,13 +224,13 @@ def evaluate(
         return Result(None, None, r(f), r(s), r(s_iso), du, r(lam), jbar)
     g = geo.grad.reshape(-1, 8, 3)
     s_tot = s + dup[:, None] * dj
-    fe = nodal_forces(f, s_tot * w[:, None], g, ne)
+    fe = nodal_forces(f, s_tot * w[:, None], geo)
     ke = None
     if tangent:
         b0 = strain_displacement(f, g)
         d += dup[:, None, None] * d2j
         ke = _stiffness(d * w[:, None, None], b0, material.tensor(s_tot) * w[:, None, None], g)
-        gv = nodal_forces(f, dj * w[:, None], g, ne)
+        gv = nodal_forces(f, dj * w[:, None], geo)
         ke += (prm.kappa / geo.volume)[:, None, None] * gv[:, :, None] * gv[:, None, :]
     if not np.all(np.isfinite(fe)):
         bad = int(np.flatnonzero(~np.isfinite(fe).all(axis=1))[0])

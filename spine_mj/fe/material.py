@@ -14,6 +14,7 @@ from scipy.interpolate import CubicHermiteSpline, PchipInterpolator
 
 IV = np.array([0, 1, 2, 0, 1, 0])
 JV = np.array([0, 1, 2, 1, 2, 2])
+_PAIRS = tuple(zip(IV.tolist(), JV.tolist()))
 I6 = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
 II6 = np.diag([1.0, 1.0, 1.0, 0.5, 0.5, 0.5])
 """Symmetric fourth-order identity in this Voigt form."""
@@ -30,8 +31,15 @@ def tensor(v: np.ndarray) -> np.ndarray:
 
 
 def right_cauchy_green(F: np.ndarray) -> np.ndarray:
-    """C = F^T F as (P, 6) from F (P, 3, 3)."""
-    return (F.transpose(0, 2, 1) @ F)[:, IV, JV]
+    """C = F^T F as (P, 6) from F (P, 3, 3).
+
+    Component by component (C_IJ = F_kI F_kJ summed over k): a batched 3 x 3 matmul costs about
+    four times as much for the few thousand Gauss points of a disc.
+    """
+    f = np.ascontiguousarray(F.transpose(1, 2, 0))  # f[k, I] = F_kI over the points
+    return np.stack(
+        [f[0, i] * f[0, j] + f[1, i] * f[1, j] + f[2, i] * f[2, j] for i, j in _PAIRS], 1
+    )
 
 
 def det3(F: np.ndarray) -> np.ndarray:

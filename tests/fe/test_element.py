@@ -53,6 +53,18 @@ def test_element_tangent_matches_finite_differences():
     )
 
 
+def test_nodal_forces_are_b0_transpose_s_summed_over_the_gauss_points():
+    m = mesh.block_mesh(2e-3, 3e-3, 1e-3, nx=2, ny=1, nz=2)
+    prm = params.uniform(m, 1e5, 2e4, 1e7)
+    geo = _bind(m, prm)
+    rng = np.random.default_rng(5)
+    f = np.eye(3) + 0.1 * rng.standard_normal((8 * len(m.hexes), 3, 3))
+    sw = rng.standard_normal((len(f), 6))
+    b0 = element.strain_displacement(f, geo.grad.reshape(-1, 8, 3))
+    expected = np.einsum("pvi,pv->pi", b0, sw).reshape(len(m.hexes), 8, 24).sum(axis=1)
+    assert np.allclose(element.nodal_forces(f, sw, geo), expected, rtol=1e-13, atol=1e-14)
+
+
 def test_patch_test_homogeneous_deformation_is_reproduced():
     m, inner = _distorted_block()
     prm = params.uniform(m, 2e5, 5e4, 5e6)

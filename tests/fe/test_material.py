@@ -22,6 +22,12 @@ def states():
     return f, m.right_cauchy_green(f)
 
 
+def test_right_cauchy_green_is_f_transpose_f_in_voigt_order(states):
+    f, c = states
+    full = np.einsum("pki,pkj->pij", f, f)
+    assert np.allclose(c, full[:, m.IV, m.JV], rtol=1e-14, atol=1e-15)
+
+
 def test_mooney_rivlin_stress_is_energy_derivative(states):
     _, c = states
     c10, c01 = np.full(5, 0.18e6), np.full(5, 0.045e6)
