@@ -108,8 +108,13 @@ class Result:
 
 
 def deformation_gradient(u_e: np.ndarray, geo: Geometry) -> np.ndarray:
-    """F at every Gauss point, shape (e, 8, 3, 3), from nodal displacements u_e (e, 8, 3)."""
-    return np.eye(3) + np.matmul(u_e.transpose(0, 2, 1)[:, None], geo.grad)
+    """F at every Gauss point, shape (e, 8, 3, 3), from nodal displacements u_e (e, 8, 3).
+
+    One (3 x 8) (8 x 24) product per element gives du_k/dX_J at all eight Gauss points.
+    """
+    ne = len(u_e)
+    grad_u = (u_e.transpose(0, 2, 1) @ geo.grad_rows).reshape(ne, 3, 8, 3).transpose(0, 2, 1, 3)
+    return grad_u + np.eye(3)
 
 
 def _per_gp(x: np.ndarray) -> np.ndarray:
