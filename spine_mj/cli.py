@@ -121,7 +121,11 @@ def _plugins() -> list:
 
 
 def _fe_materials(args, levels: list[str], viscous: bool) -> tuple[dict | None, dict]:
-    """The FE discs' material tables with ``--fe-set`` made, and what changed (None, {} without)."""
+    """The FE discs' material tables with ``--fe-set`` made, and the output entry recording it.
+
+    Returns:
+        (tables or None without ``--fe-set``, ``{"fe_materials_set": {...}}`` or ``{}``).
+    """
     if not args.fe_set:
         return None, {}
     if not levels:
@@ -130,14 +134,14 @@ def _fe_materials(args, levels: list[str], viscous: bool) -> tuple[dict | None, 
 
     table, changed = overrides.apply(fe_levels.materials(), args.fe_set, "--fe-set")
     fe_levels.check_used(table, changed, levels, viscous=viscous, endplate=False, option="--fe-set")
-    return table, changed
+    return table, {"fe_materials_set": changed}
 
 
 def _load(args):
-    """The spine of the options, and the FE disc constants changed by ``--fe-set``."""
+    """The spine of the options, and the output entry recording ``--fe-set`` (or ``{}``)."""
     from spine_mj.model import load
 
-    table, changed = _fe_materials(args, args.fe_disc, viscous=True)
+    table, record = _fe_materials(args, args.fe_disc, viscous=True)
     spine = load(
         args.region,
         preload_N=args.compression,
@@ -148,7 +152,7 @@ def _load(args):
         fe_backend=args.fe_backend,
         fe_materials=table,
     )
-    return spine, changed
+    return spine, record
 
 
 def _moment(args):
@@ -162,8 +166,7 @@ def _simulate(args) -> int:
     from spine_mj.protocols.simulate import SimulationError, simulate
 
     load = _moment(args)
-    spine, changed = _load(args)
-    extra = {"fe_materials_set": changed} if changed else {}
+    spine, extra = _load(args)
     out = args.out or Path("out") / f"{args.region}-{args.mode}"
     if args.vtu_at:
         if "fe_discs" not in spine.elements:
@@ -220,7 +223,7 @@ def _table(run) -> str:
 def _rom(args) -> int:
     from spine_mj.protocols.rom import range_of_motion
 
-    spine, changed = _load(args)
+    spine, extra = _load(args)
     ramp = 0.2 if args.ramp is None else args.ramp
     result = range_of_motion(
         spine,
@@ -234,7 +237,6 @@ def _rom(args) -> int:
         progress=not args.quiet and not args.json,
     )
     if args.json:
-        extra = {"fe_materials_set": changed} if changed else {}
         print(json.dumps(dict(result.to_json(), **extra), indent=2))
         return 0
     print(f"{result.region} {result.mode} {result.moment_Nm:g} N m (settled: {result.settled})")
@@ -279,7 +281,7 @@ def _fsu(args) -> int:
     from spine_mj.protocols.fsu import TABLE5, fsu_model
     from spine_mj.protocols.rom import range_of_motion
 
-    table, changed = _fe_materials(args, [args.level] if args.fe_disc else [], viscous=False)
+    table, extra = _fe_materials(args, [args.level] if args.fe_disc else [], viscous=False)
     spine = fsu_model(
         args.level,
         fe_disc=args.fe_disc,
@@ -301,8 +303,7 @@ def _fsu(args) -> int:
         out["seed_model_deg"], out["experiment_deg"] = ref
     if "fe_discs" in spine.elements:
         out.update(spine.elements["fe_discs"].counters()[args.level])
-    if changed:
-        out["fe_materials_set"] = changed
+    out.update(extra)
     if args.json:
         print(json.dumps(out, indent=2))
     else:

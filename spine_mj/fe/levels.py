@@ -3,6 +3,7 @@
 import csv
 import dataclasses
 import tomllib
+from collections.abc import Iterable, Sequence
 from importlib import resources
 
 import numpy as np
@@ -264,8 +265,8 @@ def unused_reason(
 
 def check_used(
     table: dict,
-    keys,
-    names,
+    keys: Iterable[str],
+    names: Sequence[str],
     *,
     viscous: bool,
     endplate: bool,
