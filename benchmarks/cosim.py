@@ -34,7 +34,7 @@ import numpy as np
 
 import spine_mj as sm
 from spine_mj.errors import InputError
-from spine_mj.fe import levels, overrides
+from spine_mj.fe import overrides
 
 FE_LEVELS = ("C5-C6", "C6-C7")
 BACKEND = "superlu"
@@ -98,9 +98,8 @@ def main():
     args = parser.parse_args()
     BACKEND, TARGET_ERROR = args.backend, args.target_error
     try:
-        FE_MATERIALS, changed = overrides.apply(levels.materials(), args.fe_set, "--fe-set")
-        levels.check_used(
-            FE_MATERIALS, changed, FE_LEVELS, viscous=True, endplate=False, option="--fe-set"
+        FE_MATERIALS, changed = overrides.tables_for_run(
+            args.fe_set, FE_LEVELS, viscous=True, endplate=False, option="--fe-set"
         )
     except InputError as err:
         parser.error(str(err))

@@ -130,10 +130,9 @@ def _fe_materials(args, levels: list[str], viscous: bool) -> tuple[dict | None, 
         return None, {}
     if not levels:
         raise InputError("--fe-set: applies with --fe-disc")
-    from spine_mj.fe import levels as fe_levels
-
-    table, changed = overrides.apply(fe_levels.materials(), args.fe_set, "--fe-set")
-    fe_levels.check_used(table, changed, levels, viscous=viscous, endplate=False, option="--fe-set")
+    table, changed = overrides.tables_for_run(
+        args.fe_set, levels, viscous=viscous, endplate=False, option="--fe-set"
+    )
     return table, {"fe_materials_set": changed}
 
 

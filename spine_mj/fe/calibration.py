@@ -331,9 +331,8 @@ def run(args: argparse.Namespace) -> int:
         vals = np.array2string(values, precision=4)
         print(f"evaluation {n}: {vals} score {s:.4f}", file=sys.stderr)
 
-    table, changed = overrides.apply(levels.materials(), args.set)
     level = "C5-C6" if args.target == "table2" else "L4-L5"
-    levels.check_used(table, changed, [level], viscous=False, endplate=False)
+    table, changed = overrides.tables_for_run(args.set, [level], viscous=False, endplate=False)
     result = calibrate(
         target=args.target,
         table=table,

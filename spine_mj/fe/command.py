@@ -59,13 +59,7 @@ def _mode(text: str, option: str, rotational: bool | None) -> tuple[int, float, 
     if rotational is not None and (index >= 3) != rotational:
         kind = "rotational" if rotational else "translational"
         raise InputError(f"--{option} {name}: expected a {kind} mode")
-    try:
-        v = float(value)
-    except ValueError:
-        raise InputError(f"--{option} {text!r}: value {value!r} is not a number") from None
-    if not np.isfinite(v):
-        raise InputError(f"--{option} {text!r}: expected a finite value")
-    return index, sign, v
+    return index, sign, overrides.finite_number(value, f"--{option} {text!r}")
 
 
 def _solve(args, d):
@@ -90,8 +84,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--preload {args.preload}: expected a compressive force >= 0 N")
     if args.refinement < 1 or args.layers < 1:
         raise InputError("--refinement and --layers: expected integers >= 1")
-    table, changed = overrides.apply(levels.materials(), args.set)
-    levels.check_used(table, changed, [args.level], viscous=False, endplate=args.endplate)
+    table, changed = overrides.tables_for_run(
+        args.set, [args.level], viscous=False, endplate=args.endplate
+    )
     t0 = time.perf_counter()
     d = levels.build(
         args.level,

@@ -15,7 +15,7 @@ import math
 from collections.abc import Sequence
 
 from spine_mj.errors import InputError
-from spine_mj.fe.levels import MATERIALS_FILE
+from spine_mj.fe import levels
 
 
 def add_set_argument(parser: argparse.ArgumentParser, flag: str = "--set") -> None:
@@ -25,7 +25,7 @@ def add_set_argument(parser: argparse.ArgumentParser, flag: str = "--set") -> No
         action="append",
         default=[],
         metavar="SECTION.ENTRY=VALUE",
-        help=f"change a constant of {MATERIALS_FILE} for this run, in the file's units "
+        help=f"change a constant of {levels.MATERIALS_FILE} for this run, in the file's units "
         "(e.g. fibres.outer_angle_deg=35; a list entry takes comma-separated numbers); "
         "repeat for several",
     )
@@ -58,6 +58,44 @@ def apply(table: dict, assignments: Sequence[str], option: str = "--set") -> tup
     return out, changed
 
 
+def tables_for_run(
+    assignments: Sequence[str],
+    names: Sequence[str],
+    *,
+    viscous: bool,
+    endplate: bool,
+    prepressure: bool = False,
+    option: str = "--set",
+) -> tuple[dict, dict]:
+    """fe_materials.toml with ``assignments`` made (:func:`apply`), each checked to change a disc.
+
+    Args:
+        assignments: ``section.entry=value`` texts.
+        names: the levels whose discs the run builds.
+        viscous: the solves use the viscoelastic constants.
+        endplate: the discs have endplate layers.
+        prepressure: the solves use the lumbar pre-pressure entry (disc-tables compression).
+        option: the option name used in error messages.
+
+    Returns:
+        (changed tables, {``section.entry``: new value}).
+
+    Raises:
+        InputError: a bad assignment, or an entry that changes none of the discs.
+    """
+    table, changed = apply(levels.materials(), assignments, option)
+    levels.check_used(
+        table,
+        changed,
+        names,
+        viscous=viscous,
+        endplate=endplate,
+        prepressure=prepressure,
+        option=option,
+    )
+    return table, changed
+
+
 def describe(changed: dict) -> str:
     """One line naming the changed constants (``materials set: fibres.x = 35.0, ...``)."""
     return "materials set: " + ", ".join(f"{k} = {v}" for k, v in changed.items())
@@ -68,7 +106,7 @@ def _assignment(table: dict, text: str, option: str) -> tuple[str, object]:
     section, dot, entry = key.strip().partition(".")
     if not (sep and dot and section and entry):
         raise InputError(f"{option} {text!r}: expected SECTION.ENTRY=VALUE")
-    where = f"{option} {text!r}: {MATERIALS_FILE}"
+    where = f"{option} {text!r}: {levels.MATERIALS_FILE}"
     if section not in table or not isinstance(table[section], dict):
         raise InputError(f"{where} has no section [{section}]; expected one of {sorted(table)}")
     if entry not in table[section]:
@@ -86,11 +124,12 @@ def _value(old: object, raw: str, where: str) -> object:
             raise InputError(f"{where}: expected a non-empty text")
         return raw
     if isinstance(old, list):
-        return [_number(x.strip(), where) for x in raw.split(",")]
-    return _number(raw, where)
+        return [finite_number(x.strip(), where) for x in raw.split(",")]
+    return finite_number(raw, where)
 
 
-def _number(raw: str, where: str) -> float:
+def finite_number(raw: str, where: str) -> float:
+    """``raw`` as a finite float; an InputError starting with ``where`` otherwise."""
     try:
         v = float(raw)
     except ValueError:

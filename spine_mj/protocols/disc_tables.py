@@ -74,10 +74,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--no-ligaments: applies to --table 2, not {args.table}")
     if args.endplate and args.table != "2":
         raise InputError(f"--endplate: applies to --table 2, not {args.table}")
-    table, changed = overrides.apply(levels.materials(), args.set)
-    levels.check_used(
-        table,
-        changed,
+    table, changed = overrides.tables_for_run(
+        args.set,
         ["C5-C6" if args.table == "2" else "L4-L5"],
         viscous=False,
         endplate=args.endplate,
