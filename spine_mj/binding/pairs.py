@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from spine_mj.binding.sites import SiteSet
+from spine_mj.kinematics import rotation_matrix
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,6 +50,8 @@ class SitePairs:
             ``qpos0``, in the pair frame [m].
         superior_offset: (N, 3) superior point relative to the superior site, in that site's
             frame [m], or None (the site itself).
+        superior_rotation: (N, 3, 3) superior frame relative to the superior site's frame, or
+            None (the site's frame): set by :meth:`at_rest`.
     """
 
     names: tuple[str, ...]
@@ -56,6 +59,7 @@ class SitePairs:
     neutral_rotation: np.ndarray
     neutral_offset: np.ndarray
     superior_offset: np.ndarray | None
+    superior_rotation: np.ndarray | None = None
 
     @classmethod
     def bind(
@@ -86,6 +90,28 @@ class SitePairs:
         neutral = np.einsum("nji,nj->ni", rot[k:] @ r0, point - pos[k:])
         return cls(tuple(names), sites, r0, neutral, offset)
 
+    def at_rest(self, rest: np.ndarray) -> SitePairs:
+        """The pairs whose pose at ``qpos0`` is the motion ``rest`` instead of zero.
+
+        The superior point and frame are moved on the superior body by the translation
+        ``rest[:, :3]`` [m] and the rotation vector ``rest[:, 3:]`` [rad] (both in the pair
+        frame, which is the superior site's frame at ``qpos0``), so that any later pose is the
+        exact composition: translation t + R t_rest, rotation R R_rest, with (t, R) the motion
+        of the unchanged pairs.
+
+        Args:
+            rest: (N, 6) motion at the neutral posture.
+        """
+        rest = np.asarray(rest, dtype=float).reshape(len(self.names), 6)
+        offset = self.superior_offset
+        offset = np.zeros((len(self.names), 3)) if offset is None else offset
+        turn = rotation_matrix(rest[:, 3:])
+        if self.superior_rotation is not None:
+            turn = self.superior_rotation @ turn
+        return dataclasses.replace(
+            self, superior_offset=offset + rest[:, :3], superior_rotation=turn
+        )
+
     def pose(self, data: mujoco.MjData, *, velocities: bool = True) -> PairPose:
         """Relative pose (and, if asked, velocity: needs ``cvel``) of every pair."""
         k = len(self.names)
@@ -97,6 +123,8 @@ class SitePairs:
         ft = frame.transpose(0, 2, 1)
         translation = np.einsum("nij,nj->ni", ft, ps - pos[k:]) - self.neutral_offset
         rotation = ft @ rot[:k]
+        if self.superior_rotation is not None:
+            rotation = rotation @ self.superior_rotation
         if velocities:
             omega, vel = self.sites.velocities(data, np.concatenate([ps, ps]))
             rate = np.einsum("nij,nj->ni", ft, vel[:k] - vel[k:])

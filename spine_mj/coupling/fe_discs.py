@@ -12,6 +12,7 @@ repeated evaluations never advance it; every run (every ``MjData``) has its own 
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import functools
 from collections.abc import Callable
@@ -118,8 +119,44 @@ class FeDiscs(Element):
         terms = max(len(d.prony.tau) for d in self.discs)
         return fe_block(
             sites.site, self.pairs.superior_offset, self.pairs.neutral_rotation,
-            self.pairs.neutral_offset, self._glue, terms,
+            self.pairs.neutral_offset, self._glue, terms, self.pairs.superior_rotation,
         )  # fmt: skip
+
+    def balanced(self, model: mujoco.MjModel, load: np.ndarray, *, passes: int = 2) -> FeDiscs:
+        """The discs prestressed so that the model is in equilibrium at its neutral posture.
+
+        ``load`` (nv,) holds the generalised forces the other elements (ligament pretension)
+        exert at ``qpos0``. Each disc is given the wrench that balances them on its level's
+        joint (one 6x6 solve: a level's elements act between its two vertebrae), is deformed
+        until it exerts it (:meth:`spine_mj.fe.disc.Disc.prestressed`), and its reference
+        points are moved so that the neutral posture prescribes that rest motion
+        (:meth:`spine_mj.binding.pairs.SitePairs.at_rest`). The wrench acts about the moved
+        slave point, so the solve is repeated ``passes`` times from the last rest motion.
+
+        Args:
+            model: the compiled model.
+            load: (nv,) generalised forces at ``qpos0`` [N, N m].
+            passes: solves of the wrench and rest motion (the point moves by microns).
+
+        Returns:
+            A new element; a level with nothing to balance keeps its undeformed disc.
+        """
+        data = mujoco.MjData(model)
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        n = len(self.names)
+        rest, discs, pairs = np.zeros((n, 6)), list(self.discs), self.pairs
+        for _ in range(passes):
+            wrench = _balancing_wrench(model, data, pairs, load)
+            for i in np.flatnonzero(np.abs(wrench).max(axis=1) > 0.0):
+                discs[i], sol = discs[i].prestressed(wrench[i])  # warm from the last pass
+                rest[i] = sol.q
+            pairs = self.pairs.at_rest(rest)
+        new = copy.copy(self)
+        new.pairs, new.discs = pairs, discs
+        new.__dict__.pop("block", None)
+        new.runs = RunState(new._fresh_run)
+        return new
 
     def memory(self, data: mujoco.MjData) -> np.ndarray:
         """The run's tangent-scheme state packed for the compiled prediction (kept up to date).
@@ -264,3 +301,33 @@ class FeDiscs(Element):
             }
             for n, s in zip(self.names, self.runs.of(data).schemes)
         }
+
+
+def _balancing_wrench(
+    model: mujoco.MjModel, data: mujoco.MjData, pairs: SitePairs, load: np.ndarray
+) -> np.ndarray:
+    """(N, 6) wrench on each slave (pair frame, about its point) that cancels ``load`` there.
+
+    ``data`` holds the kinematics at ``qpos0``. The wrench acts on the slave body at the
+    pair's superior point and oppositely on the master; only the slave's joint dofs feel it.
+    """
+    pose = pairs.pose(data, velocities=False)
+    n = len(pairs.names)
+    bodies = pairs.sites.body
+    out = np.zeros((n, 6))
+    qfrc = np.zeros(model.nv)
+    for i in range(n):  # bind time only
+        slave, master = int(bodies[i]), int(bodies[n + i])
+        dofs = np.arange(
+            model.body_dofadr[slave], model.body_dofadr[slave] + model.body_dofnum[slave]
+        )
+        unit = np.zeros((len(dofs), 6))
+        for k in range(6):
+            f = pose.frame[i][:, k] if k < 3 else np.zeros(3)
+            t = pose.frame[i][:, k - 3] if k >= 3 else np.zeros(3)
+            qfrc[:] = 0.0
+            mujoco.mj_applyFT(model, data, f, t, pose.point[i], slave, qfrc)
+            mujoco.mj_applyFT(model, data, -f, -t, pose.point[i], master, qfrc)
+            unit[:, k] = qfrc[dofs]
+        out[i] = np.linalg.lstsq(unit, -load[dofs], rcond=None)[0]
+    return out

@@ -93,7 +93,8 @@ class Scheme:
     def __init__(self, disc: DiscSolver, *, tangent: bool = False):
         self.disc = disc
         self.counters = Counters()
-        self.q_ref = np.zeros(6)
+        state = getattr(disc, "state", None)  # zero motion, or a prestressed disc's rest
+        self.q_ref = np.zeros(6) if state is None else np.array(state.q, dtype=float)
         self.t_ref = 0.0
         self.solution = self._solve(self.q_ref, None, tangent=tangent)
         self.disc.commit(self.solution)

@@ -111,6 +111,7 @@ class Disc:
         self._warm: Solution | None = None
         """The committed solution if it carries a tangent (predictor, sensitivity)."""
         self._stress: tuple[Solution, stress.ElementStress] | None = None
+        self._rest: State | None = None
         self.state = self.initial_state()
 
     def fresh(self) -> "Disc":
@@ -145,8 +146,36 @@ class Disc:
         self._state = value
         self._warm = None
 
+    def prestressed(self, wrench: np.ndarray) -> tuple["Disc", Solution]:
+        """A disc that starts deformed so that it exerts ``wrench`` on the slave, fully relaxed.
+
+        The quasi-static equilibrium under the opposite applied wrench (the long-term response
+        of the tabulated constants) becomes the initial state, with zero viscous history: the
+        disc has carried the load for long, so it holds its motion without creeping.
+
+        Args:
+            wrench: (6,) force [N] and moment about the moved slave point [N m] on the slave,
+                master frame.
+
+        Returns:
+            The new disc (its own factorisations) and the solution at the rest motion.
+        """
+        sol = self.solve_load(-_motion(wrench, "wrench"))
+        new = copy.copy(self)
+        new.backend = self.backend
+        new._stress = None
+        m, ne = len(self.prony.tau), len(self.mesh.hexes)
+        new._rest = State(
+            sol.u.copy(), sol.q.copy(), np.zeros((m, ne, 8, 6)), sol.fields.S_iso.copy()
+        )
+        new.state = new.initial_state()
+        return new, sol
+
     def initial_state(self) -> State:
-        """The undeformed, unloaded state with zero history."""
+        """The undeformed, unloaded state with zero history (or the :meth:`prestressed` one)."""
+        if self._rest is not None:
+            r = self._rest
+            return State(r.u.copy(), r.q.copy(), r.history.copy(), r.s_prev.copy())
         m, ne = len(self.prony.tau), len(self.mesh.hexes)
         return State(
             np.zeros_like(self.mesh.nodes),

@@ -81,6 +81,8 @@ def assemble(recipe: ModelRecipe) -> SpineModel:
     if fused:
         elements["implants"] = _implants(model, recipe.fusion)
     elements["bushings"] = balanced_at_neutral(model, elements)
+    if "fe_discs" in elements:
+        elements["fe_discs"] = elements["fe_discs"].balanced(model, neutral_load(model, elements))
     return SpineModel(model, elements, recipe=recipe, anatomy=anatomy, spec=spec)
 
 
@@ -91,24 +93,36 @@ def balanced_at_neutral(model: mujoco.MjModel, elements: dict) -> Bushings:
     rest coordinates (:class:`~spine_mj.bushings.passive.Bushings` ``offset``) at which, at the
     neutral posture, it exerts the opposite wrench: the disc's share of the pretension. A level's
     force elements act between its two vertebrae, so at rest only that level's joint feels them,
-    and one 6x6 solve per level balances it. Levels with an FE disc get no bushing preload.
+    and one 6x6 solve per level balances it. Levels with an FE disc have no bushing: their disc
+    is prestressed instead (:meth:`spine_mj.coupling.fe_discs.FeDiscs.balanced`).
     """
     bushings = elements["bushings"]
     if not bushings.names:
         return bushings
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)  # positions, com and cdof at qpos0, at rest
-    data.qfrc_passive[:] = 0.0
-    data.xfrc_applied[:] = 0.0
-    for name, element in elements.items():
-        if name != "bushings":
-            element.apply(model, data)
-    load = data.qfrc_passive.copy()
+    load = neutral_load(model, elements)
     wrench = np.zeros((len(bushings.names), 6))
     for i, dofs in enumerate(_level_dofs(model, bushings)):
         unit = _unit_response(model, data, bushings, i)[dofs]  # (6 dofs, 6 wrench components)
         wrench[i] = np.linalg.solve(unit, -load[dofs])
     return dataclasses.replace(bushings, offset=bushings.rest_for(wrench))
+
+
+def neutral_load(model: mujoco.MjModel, elements: dict) -> np.ndarray:
+    """(nv,) generalised forces at ``qpos0``, at rest, of every element but the discs.
+
+    The discs (bushings, FE discs) are what balances it: see :func:`balanced_at_neutral` and
+    :meth:`spine_mj.coupling.fe_discs.FeDiscs.balanced`.
+    """
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    data.qfrc_passive[:] = 0.0
+    data.xfrc_applied[:] = 0.0
+    for name, element in elements.items():
+        if name not in ("bushings", "fe_discs"):
+            element.apply(model, data)
+    return data.qfrc_passive.copy()
 
 
 def _level_dofs(model: mujoco.MjModel, bushings: Bushings) -> list[np.ndarray]:

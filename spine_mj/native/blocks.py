@@ -179,7 +179,9 @@ STATE_HEAD = 100
 """Per FE disc, the floats of its run state before tau and the rates (see :func:`fe_state`)."""
 
 
-def fe_block(site, superior_offset, neutral_rotation, neutral_offset, glue, terms) -> Block:
+def fe_block(
+    site, superior_offset, neutral_rotation, neutral_offset, glue, terms, superior_rotation=None
+) -> Block:
     """N FE discs of the tangent scheme (:class:`spine_mj.coupling.fe_discs.FeDiscs`).
 
     Args:
@@ -189,10 +191,13 @@ def fe_block(site, superior_offset, neutral_rotation, neutral_offset, glue, term
         neutral_offset: (N, 3) of the site pairs [m].
         glue: (2N,) glue body of every slot (slaves, then masters).
         terms: the most Prony terms of a disc (sets the stride of the run state).
+        superior_rotation: (N, 3, 3) slave frame relative to the slave site's frame, or None
+            (the site's frame).
     """
     n = len(site) // 2
     rows, slot = np.unique(glue, return_inverse=True)
     stride = STATE_HEAD + 7 * terms
+    turn = np.broadcast_to(np.eye(3), (n, 3, 3)) if superior_rotation is None else superior_rotation
     return pack(
         FE_TANGENT,
         [site, [superior_offset is not None], glue, slot, rows, [stride]],
@@ -200,6 +205,7 @@ def fe_block(site, superior_offset, neutral_rotation, neutral_offset, glue, term
             neutral_rotation,
             neutral_offset,
             np.zeros((n, 3)) if superior_offset is None else superior_offset,
+            turn,
         ],
     )
 

@@ -409,9 +409,10 @@ def fe_tangent(ints, floats, state, time, site_xpos, site_xmat, xipos, xfrc):
 
     Block: ints = site (2N), flags (superior offset), glue body of each slot (2N), row of each
     slot (2N), glue rows (R), (stride,); floats = neutral rotation (N, 9), neutral offset
-    (N, 3), superior offset (N, 3). ``state``: per disc, at ``stride`` intervals, [t_ref,
-    curvature (1: K_prev and the direction hold), terms T, 0, q_ref (6), W_ref (6), K (36),
-    K_prev (36), direction (6), weight (6), tau (T), rates (T x 6)]
+    (N, 3), superior offset (N, 3), superior rotation (N, 9). ``state``: per disc, at
+    ``stride`` intervals, [t_ref, curvature (1: K_prev and the direction hold), terms T, 0,
+    q_ref (6), W_ref (6), K (36), K_prev (36), direction (6), weight (6), tau (T), rates
+    (T x 6)]
     (:meth:`~spine_mj.coupling.fe_discs.FeDiscs.memory`).
     """
     site, flags = ints_of(ints, 0), ints_of(ints, 1)
@@ -422,14 +423,22 @@ def fe_tangent(ints, floats, state, time, site_xpos, site_xmat, xipos, xfrc):
         ints_of(ints, 5),
     )
     r0, n0, sup = floats_of(ints, floats, 0), floats_of(ints, floats, 1), floats_of(ints, floats, 2)
+    turn = floats_of(ints, floats, 3)
     n = len(site) // 2
     out = np.zeros((len(rows), 6))
-    work = np.zeros(48)
+    work = np.zeros(57)
     frame, rel = work[0:9].reshape(3, 3), work[9:18].reshape(3, 3)
+    site_rel = work[48:57].reshape(3, 3)
     ps, dq, w = work[18:21], work[24:30], work[30:36]
     force, torque = work[36:39], work[39:42]
     for b in range(n):
-        _pair_pose(b, site, flags, r0, n0, sup, site_xpos, site_xmat, ps, frame, rel, dq[0:3])
+        _pair_pose(b, site, flags, r0, n0, sup, site_xpos, site_xmat, ps, frame, site_rel, dq[0:3])
+        for i in range(3):  # the slave frame: the site's turned by the rest rotation
+            for j in range(3):
+                acc = 0.0
+                for k in range(3):
+                    acc += site_rel[i, k] * turn[9 * b + 3 * k + j]
+                rel[i, j] = acc
         o = b * stride[0]
         t_ref, curved, terms = state[o], state[o + 1] != 0.0, int(state[o + 2])
         q_ref, w_ref = state[o + 4 : o + 10], state[o + 10 : o + 16]

@@ -82,6 +82,29 @@ def test_relative_motion_is_eq_4_to_9():
         np.testing.assert_allclose(rotation_matrix(q[None, 3:])[0], rel, atol=1e-12)
 
 
+def test_pairs_at_rest_compose_their_rest_motion_exactly():
+    m = model()
+    pairs = SitePairs.bind(m, ["D"])
+    rest = np.array([[2e-4, -1e-4, -5e-5, 0.01, -0.03, 0.02]])
+    moved = pairs.at_rest(rest)
+    neutral = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, neutral)
+    np.testing.assert_allclose(
+        relative_motion(moved.pose(neutral, velocities=False)), rest, atol=1e-15
+    )
+    r_rest = rotation_matrix(rest[:, 3:])[0]
+    for seed in range(3):
+        d = displaced(m, seed)
+        mujoco.mj_kinematics(m, d)
+        plain, shifted = (p.pose(d, velocities=False) for p in (pairs, moved))
+        t, r = plain.translation[0], plain.rotation[0]
+        np.testing.assert_allclose(shifted.translation[0], t + r @ rest[0, :3], atol=1e-15)
+        np.testing.assert_allclose(shifted.rotation[0], r @ r_rest, atol=1e-14)
+        np.testing.assert_allclose(
+            shifted.point[0] - plain.point[0], plain.frame[0] @ r @ rest[0, :3], atol=1e-15
+        )
+
+
 def test_wrench_transfer_conserves_momentum_and_leaves_the_user_loads_alone():
     m = model()
     d = displaced(m)

@@ -24,6 +24,23 @@ def test_fe_disc_replaces_the_bushing_of_its_level():
     assert run.elements["fe_discs"]["moment_Nm"][-1, 0, 1] < 0
 
 
+def test_a_pretensioned_model_with_an_fe_disc_is_in_equilibrium_at_neutral():
+    import mujoco
+
+    spine = load("lumbar", fe_discs=("L4-L5",))
+    fe = spine.elements["fe_discs"]
+    rest = fe.discs[0].state.q
+    assert np.degrees(abs(rest[4])) > 0.5  # the disc carries the flavum pretension
+    spine.model.opt.gravity[:] = 0.0  # in vitro: the pretension alone
+    data = mujoco.MjData(spine.model)
+    with spine.active():
+        spine.start(data)
+        mujoco.mj_forward(spine.model, data)
+        np.testing.assert_allclose(fe.motion(data)[0], rest, atol=1e-15)
+    # undeformed, the disc would leave up to 61 rad/s^2 (the L4-L5 extension) at rest
+    assert np.abs(data.qacc).max() < 0.05
+
+
 def test_fe_materials_reach_the_discs():
     soft = Materials.packaged().with_assignments(["annulus.c10_MPa=0.35"])
     spine = load("lumbar", ligaments=False, contacts=False, fe_discs=("L4-L5",), fe_materials=soft)

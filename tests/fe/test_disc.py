@@ -124,6 +124,22 @@ def test_prony_relaxation_of_a_twisted_cylinder_matches_closed_form():
         assert sol.wrench[5] == pytest.approx(expected, rel=1e-6)
 
 
+def test_a_prestressed_disc_starts_relaxed_at_the_motion_that_carries_its_wrench():
+    tau, dt = 0.05, 0.01
+    d = _cylinder(prony=viscoelastic.Prony(np.array([0.5]), np.array([tau])))
+    wrench = np.array([0.0, 0.0, 40.0, 0.0, 0.02, 0.0])  # compressed, and a moment about y
+    rested, sol = d.prestressed(wrench)
+    np.testing.assert_allclose(sol.wrench, wrench, rtol=1e-5, atol=1e-6 * 40.0)
+    assert sol.q[2] < 0 and sol.q[4] < 0  # compressed; turned against its restoring moment
+    np.testing.assert_array_equal(rested.state.q, sol.q)
+    np.testing.assert_array_equal(rested.fresh().state.u, sol.u)
+    assert not d.state.q.any()  # the original is untouched
+    for _ in range(3):  # held at its rest motion it does not creep: no viscous history
+        held = rested.solve_motion(sol.q, dt=dt)
+        np.testing.assert_allclose(held.wrench, wrench, rtol=1e-5, atol=1e-6 * 40.0)
+        rested.commit(held)
+
+
 def test_failures_are_typed_and_say_where_and_when():
     m = levels.build("C5-C6", viscous=False, n_layers=4)
     d = disc.Disc(m.mesh, m.params, tol=disc.SolveTolerances(max_substeps=2))

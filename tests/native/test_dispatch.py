@@ -168,10 +168,20 @@ def neck_with_fe_discs():
     return assemble(recipe)
 
 
-def test_the_fe_prediction_kernel_equals_the_tangent_scheme(neck_with_fe_discs):
+@pytest.fixture(scope="module")
+def lumbar_with_prestressed_fe_disc():
+    from spine_mj.model import FeOptions, ModelRecipe, assemble
+
+    spine = assemble(ModelRecipe("lumbar", fe_discs=("L4-L5",), fe=FeOptions(coupling="tangent")))
+    assert np.abs(spine.elements["fe_discs"].discs[0].state.q).max() > 1e-3  # a rest motion
+    return spine
+
+
+@pytest.mark.parametrize("which", ["neck_with_fe_discs", "lumbar_with_prestressed_fe_disc"])
+def test_the_fe_prediction_kernel_equals_the_tangent_scheme(which, request):
     from spine_mj.native.apply import apply_block
 
-    spine = neck_with_fe_discs
+    spine = request.getfixturevalue(which)
     fe, m = spine.elements["fe_discs"], spine.model
     data = mujoco.MjData(m)
     reference = dataclasses.replace(spine, native=False)
