@@ -77,7 +77,7 @@ def fe_rotation(level: str, fsu: bool, force_N: float, shift_m: float) -> float:
     guide above the FE disc put ``shift_m`` along the vertebra's x from the bushing-fitted
     position, and run (co-simulated) until it rests.
     """
-    from spine_mj.follower.guides import load_fe_shifts
+    from spine_mj.follower.guides import fe_shift_at, load_fe_shifts
 
     region = "cervical" if level.startswith("C") else "lumbar"
     options = {"fe_discs": (level,), "follower": True, "preload_N": force_N}
@@ -86,7 +86,8 @@ def fe_rotation(level: str, fsu: bool, force_N: float, shift_m: float) -> float:
     guides = spine.elements["follower"]
     vertebra = level.split("-")[0]
     site = guides.sites.site[list(load_guides(spine.anatomy).vertebrae).index(vertebra)]
-    applied = load_fe_shifts().get(("fsu" if fsu else "region", level), 0.0)
+    entry = load_fe_shifts().get(("fsu" if fsu else "region", level))
+    applied = 0.0 if entry is None else fe_shift_at(entry, force_N)
     spine.model.site_pos[site, 0] += shift_m - applied
     rom = range_of_motion(
         spine, "flexion", 0.0, follower_N=force_N, rate_tol_deg_s=0.2, max_time_s=2.0
@@ -99,60 +100,83 @@ def fit_fe(level: str, fsu: bool, force_N: float | None = None) -> dict:
 
     The guides are fitted with bushings (:func:`fit`, :func:`fit_fsu`); an FE disc differs from
     a bushing in its compression centre and its coupling of shear and rotation, so the fitted
-    path bends it (L4-L5: +1.5 deg in its FSU, -1.3 deg in the lumbar spine at 1200 N). The
-    guide above it moves along the vertebra's x. The co-simulated level's rotation under the
-    load alone, from its rotation without it, is close to linear in the shift at each force:
-    it is measured at shifts 0 and 1 mm at :data:`FSU_FRACTIONS` of the force, the shift that
-    makes the largest of the straight lines smallest is taken (within the guide bounds), and
-    the rotations there are measured again.
+    path bends it (L4-L5: +1.2 to +3.0 deg in its FSU at 300-1200 N). The guide above it moves
+    along the vertebra's x, by a shift fitted at each of :data:`FSU_FRACTIONS` of the force
+    (the disc's response is not linear in the force: as the cable compresses the disc the
+    ligaments lose the pretension the disc was carrying at rest, so one shift cannot serve
+    every force; models take the shift interpolated at their preload). At each force the
+    co-simulated level's rotation under the load alone, from its rotation without it, is
+    measured at shifts 0 and 1 mm, then secant steps through the two best shifts so far (at
+    most :data:`SECANT_STEPS`, within the guide bounds) until one turns it by less than a fifth
+    of the 0.25 deg criterion; the best is taken.
 
     Returns:
-        ``{"span": "fsu" | "region", "level", "force_N", "x_mm", "before_deg", "after_deg",
-        "max_after_deg", "runs"}``; rotation changes [deg] at each fraction of the force.
+        ``{"span": "fsu" | "region", "level", "force_N", "forces_N", "x_mm", "before_deg",
+        "after_deg", "max_after_deg", "runs"}``; per force: shift [mm] and rotation changes
+        [deg] before (shift 0) and after.
     """
     region = "cervical" if level.startswith("C") else "lumbar"
     force = FORCE_N[region] if force_N is None else float(force_N)
     forces = [f * force for f in FSU_FRACTIONS]
-    rest = fe_rotation(level, fsu, 0.0, 0.0)
-    a = np.array([fe_rotation(level, fsu, f, 0.0) - rest for f in forces])
-    b = np.array([fe_rotation(level, fsu, f, MM) - rest for f in forces]) - a  # per mm
     limit = MAX_OFFSET_M[region] / MM
-    grid = np.linspace(-limit, limit, int(round(2 * limit / 1e-3)) + 1)
-    x = float(grid[np.argmin(np.abs(a[:, None] + b[:, None] * grid[None, :]).max(axis=0))])
-    after = np.array([fe_rotation(level, fsu, f, x * MM) - rest for f in forces])
+    rest = fe_rotation(level, fsu, 0.0, 0.0)
+    runs = 1
+
+    def turn(f: float, x_mm: float) -> float:
+        nonlocal runs
+        runs += 1
+        return fe_rotation(level, fsu, f, x_mm * MM) - rest
+
+    xs, before, after = [], [], []
+    for f in forces:
+        points = [(0.0, turn(f, 0.0)), (1.0, turn(f, 1.0))]
+        while len(points) < 2 + SECANT_STEPS:
+            if len(points) > 2 and min(abs(r) for _, r in points[2:]) <= CRITERION_DEG / 5:
+                break
+            (x0, r0), (x1, r1) = sorted(points, key=lambda p: abs(p[1]))[:2]  # the two best
+            x = float(np.clip(x1 - r1 * (x1 - x0) / (r1 - r0), -limit, limit))
+            points.append((x, turn(f, x)))
+        x, r = min(points[2:], key=lambda p: abs(p[1]))
+        xs.append(round(x, 3))
+        before.append(points[0][1])
+        after.append(r)
     return {
         "span": "fsu" if fsu else "region",
         "level": level,
         "force_N": force,
-        "x_mm": round(x, 3),
-        "before_deg": a.round(4).tolist(),
-        "after_deg": after.round(4).tolist(),
+        "forces_N": forces,
+        "x_mm": xs,
+        "before_deg": np.round(before, 4).tolist(),
+        "after_deg": np.round(after, 4).tolist(),
         "max_after_deg": float(np.abs(after).max()),
-        "runs": 1 + 3 * len(forces),
+        "runs": runs,
     }
 
 
-def _degs(values: list[float]) -> str:
-    return ", ".join(f"{v:+.3f}" for v in values)
-
-
 def write_fe(results: list[dict], command: str) -> str:
-    """The text of follower_fe_guides.csv: fitted rows replaced, the others kept."""
+    """The text of follower_fe_guides.csv: the fitted levels' rows replaced, the others kept."""
     from spine_mj.anatomy.tables import data_path, read_table
     from spine_mj.follower.guides import FE_GUIDES_FILE
 
     text = ("span", "level")
     old = read_table(data_path(FE_GUIDES_FILE), text=text, numbers=("x_mm", "force_N"))
-    rows = {(r["span"], r["level"]): (r["x_mm"], r["force_N"], r["source"]) for r in old}
+    fitted = {(r["span"], r["level"]) for r in results}
+    rows = {
+        (r["span"], r["level"], r["force_N"]): (r["x_mm"], r["source"])
+        for r in old
+        if (r["span"], r["level"]) not in fitted
+    }
     for r in results:
-        rows[(r["span"], r["level"])] = (r["x_mm"], r["force_N"], (
-            f"fitted by `{command}`: the follower load alone at "
-            f"{', '.join(f'{f:g}' for f in FSU_FRACTIONS)} x {r['force_N']:g} N turns the FE "
-            f"level by {_degs(r['after_deg'])} deg (with the bushing path: "
-            f"{_degs(r['before_deg'])}); x along the vertebra's x from the bushing-fitted guide"
-        ))  # fmt: skip
+        for f, x, a, b in zip(r["forces_N"], r["x_mm"], r["after_deg"], r["before_deg"]):
+            rows[(r["span"], r["level"], f)] = (x, (
+                f"fitted by `{command}` at {f:g} N (one of "
+                f"{', '.join(f'{g:g}' for g in FSU_FRACTIONS)} x {r['force_N']:g} N): the "
+                f"follower load alone turns the FE level by {a:+.3f} deg (with the "
+                f"bushing-fitted guide: {b:+.3f}); x along the vertebra's x from the "
+                "bushing-fitted guide"
+            ))  # fmt: skip
     lines = ["span,level,x_mm,force_N,source"]
-    lines += [f'{k[0]},{k[1]},{v[0] + 0.0:g},{v[1]:g},"{v[2]}"' for k, v in sorted(rows.items())]
+    lines += [f'{k[0]},{k[1]},{v[0] + 0.0:g},{k[2]:g},"{v[1]}"' for k, v in sorted(rows.items())]
     return "\n".join(lines) + "\n"
 
 
@@ -187,6 +211,8 @@ def _least_squares(spine, guides, force: float, region: str) -> tuple:
     return result.x, before, residual(result.x), count[0]
 
 
+SECANT_STEPS = 4
+"""Most secant steps of the FE guide fit at one force (:func:`fit_fe`)."""
 FSU_FRACTIONS = (0.25, 0.5, 1.0)
 """Fractions of the range an FSU's guide is fitted at together: one span has no other guide to
 balance it, and its rotation under the cable is not monotonic in the force."""

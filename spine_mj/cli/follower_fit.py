@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--force: expected > 0 N, got {args.force}")
     if args.fe:
         results = _fit_fe(args, regions)
-        lines = [f"{r['span']} {r['level']} up to {r['force_N']:g} N: guide {r['x_mm']:+g} mm, "
+        lines = [f"{r['span']} {r['level']} at {r['forces_N']} N: guide {r['x_mm']} mm, "
                  f"rotations under the load alone {r['before_deg']} -> {r['after_deg']} deg"
                  for r in results]  # fmt: skip
         return _report(

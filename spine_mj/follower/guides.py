@@ -145,20 +145,51 @@ def guide_points(anatomy: Anatomy, guides: Guides) -> list[tuple[str, np.ndarray
     return out
 
 
-def load_fe_shifts(path: Path | str | None = None) -> dict[tuple[str, str], float]:
-    """(``fsu`` or ``region``, level) -> the FE guide shift along the vertebra's x [m]."""
+def load_fe_shifts(
+    path: Path | str | None = None,
+) -> dict[tuple[str, str], tuple[np.ndarray, np.ndarray]]:
+    """(``fsu`` or ``region``, level) -> (forces [N], guide shifts along the vertebra's x [m]).
+
+    A level may have rows at several follower forces (sorted here); :func:`fe_shift_at`
+    interpolates between them.
+
+    Raises:
+        InputError: naming the file and row of a force given twice for one level, or <= 0.
+    """
     path = data_path(FE_GUIDES_FILE) if path is None else Path(path)
     rows = read_table(path, text=("span", "level"), numbers=("x_mm", "force_N"), exact=True)
-    return {(r["span"], r["level"]): r["x_mm"] * MM for r in rows}
+    points: dict[tuple[str, str], dict[float, float]] = {}
+    for i, r in enumerate(rows, FIRST_ROW):
+        key = (r["span"], r["level"])
+        if r["force_N"] <= 0 or r["force_N"] in points.get(key, {}):
+            raise InputError(
+                f"{where(path, i, 'force_N')}: expected a force > 0 given once for "
+                f"{key[0]} {key[1]}, got {r['force_N']:g}"
+            )
+        points.setdefault(key, {})[r["force_N"]] = r["x_mm"] * MM
+    return {
+        k: (np.array(sorted(v)), np.array([v[f] for f in sorted(v)])) for k, v in points.items()
+    }
 
 
-def fe_shifts(anatomy: Anatomy, fe_levels) -> dict[str, float]:
+def fe_shift_at(entry: tuple[np.ndarray, np.ndarray], force_N: float) -> float:
+    """The guide shift [m] at the follower force ``force_N`` [N] of a :func:`load_fe_shifts` row.
+
+    Linear between the fitted forces, the nearest one's outside them (at no force the cable
+    pulls nothing and the shift does not matter).
+    """
+    forces, shifts = entry
+    return float(np.interp(force_N, forces, shifts))
+
+
+def fe_shifts(anatomy: Anatomy, fe_levels, force_N: float = 0.0) -> dict[str, float]:
     """Vertebra -> how far its guide moves along its x [m] for the FE discs at ``fe_levels``.
 
     The guides are fitted with bushings; an FE disc has its own compression centre and
     shear-rotation coupling, so the guide above each FE disc moves by the shift fitted for it
     (:data:`FE_GUIDES_FILE`, :func:`spine_mj.calibration.follower.fit_fe`), in its FSU or in
-    its region.
+    its region, at the follower force ``force_N`` [N] (the disc's response to the cable is not
+    linear in the force, so the shift is fitted at several).
 
     Raises:
         InputError: an FE level without a fitted shift.
@@ -174,21 +205,26 @@ def fe_shifts(anatomy: Anatomy, fe_levels) -> dict[str, float]:
                 raise InputError(
                     f"{FE_GUIDES_FILE}: no {span} guide shift for the {disc.name} disc"
                 )
-            out[disc.superior] = table[(span, disc.name)]
+            out[disc.superior] = fe_shift_at(table[(span, disc.name)], force_N)
     return out
 
 
 def add_follower(
-    spec: mujoco.MjSpec, anatomy: Anatomy, guides: Guides, fe_levels: tuple[str, ...] = ()
+    spec: mujoco.MjSpec,
+    anatomy: Anatomy,
+    guides: Guides,
+    fe_levels: tuple[str, ...] = (),
+    force_N: float = 0.0,
 ) -> None:
     """Adds the guide sites, the cable (spatial tendon ``follower``) and what pulls it.
 
     The cable runs through frictionless guides, so its tension is the same everywhere; a
     force actuator ``follower`` on the tendon (gain 1, no limits) sets it: ``ctrl = -T`` pulls
     with T newtons (a tension shortens the tendon), as the weight or cylinder in vitro. The
-    guide above each FE disc of ``fe_levels`` is moved by its fitted shift (:func:`fe_shifts`).
+    guide above each FE disc of ``fe_levels`` is moved by its fitted shift at the follower force
+    ``force_N`` [N] (:func:`fe_shifts`).
     """
-    shifts = fe_shifts(anatomy, fe_levels)
+    shifts = fe_shifts(anatomy, fe_levels, force_N)
     tendon = spec.add_tendon(name=TENDON, width=0.0006, rgba=[0.1, 0.6, 0.9, 1.0])
     for (vertebra, local), site in zip(guide_points(anatomy, guides), guides.sites):
         if vertebra in shifts:

@@ -186,13 +186,17 @@ def _spec(
 
 
 def _follower(recipe: ModelRecipe, spec: mujoco.MjSpec, anatomy: Anatomy):
-    """Adds the follower cable to ``spec`` if the recipe asks for it; returns its guides."""
+    """Adds the follower cable to ``spec`` if the recipe asks for it; returns its guides.
+
+    The guides above FE discs take their shift at the recipe's ``preload_N``: every protocol
+    builds a follower-load model for its tension (``preload_N`` = the follower force).
+    """
     if not recipe.follower:
         return None
     from spine_mj.follower.guides import add_follower, load_guides
 
     guides = load_guides(anatomy)
-    add_follower(spec, anatomy, guides, tuple(recipe.fe_discs))
+    add_follower(spec, anatomy, guides, tuple(recipe.fe_discs), recipe.preload_N)
     return guides
 
 

@@ -147,21 +147,44 @@ def _guide(spine, vertebra):
 
 
 @pytest.mark.parametrize("span", ["fsu", "region"])
-def test_the_guide_above_an_fe_disc_moves_by_its_fitted_shift(span):
-    """An FE disc is not a bushing: the bushing-fitted path bent L4-L5 by 1.3-1.5 deg."""
+def test_the_guide_above_an_fe_disc_moves_by_its_fitted_shift_at_the_models_force(span):
+    """An FE disc is not a bushing: the bushing-fitted path bent L4-L5 by 1.2-3.0 deg."""
     from spine_mj.follower import guides as g
 
+    force = 800.0
     if span == "fsu":
-        fe = fsu_model("L4-L5", fe_disc=True, follower_N=800.0)
-        plain = fsu_model("L4-L5", follower_N=800.0)
+        fe = fsu_model("L4-L5", fe_disc=True, follower_N=force)
+        plain = fsu_model("L4-L5", follower_N=force)
     else:
-        fe = sm.assemble(sm.ModelRecipe("lumbar", fe_discs=("L4-L5",), follower=True))
-        plain = sm.load("lumbar", follower=True)
-    shift = g.load_fe_shifts()[(span, "L4-L5")]
+        recipe = sm.ModelRecipe("lumbar", fe_discs=("L4-L5",), follower=True, preload_N=force)
+        fe = sm.assemble(recipe)
+        plain = sm.assemble(sm.ModelRecipe("lumbar", follower=True, preload_N=force))
+    forces, shifts = g.load_fe_shifts()[(span, "L4-L5")]
+    shift = np.interp(force, forces, shifts)
     moved = _guide(fe, "L4") - _guide(plain, "L4")
-    assert moved == pytest.approx([shift, 0.0, 0.0], abs=1e-12) and abs(shift) > 0.4e-3
+    assert moved == pytest.approx([shift, 0.0, 0.0], abs=1e-12) and abs(shift) > 0.1e-3
     if span == "region":
         assert _guide(fe, "L3") == pytest.approx(_guide(plain, "L3"), abs=1e-15)
+
+
+def test_fe_guide_shifts_interpolate_between_their_forces(tmp_path):
+    from spine_mj.follower import guides as g
+
+    path = tmp_path / "shifts.csv"
+    path.write_text(
+        "span,level,x_mm,force_N,source\n"
+        "fsu,L4-L5,-2,300,a\nfsu,L4-L5,1,1200,b\nfsu,L4-L5,0,600,c\n"
+    )
+    entry = g.load_fe_shifts(path)[("fsu", "L4-L5")]
+    np.testing.assert_array_equal(entry[0], [300.0, 600.0, 1200.0])  # sorted by force
+    assert g.fe_shift_at(entry, 450.0) == pytest.approx(-1e-3)
+    assert g.fe_shift_at(entry, 900.0) == pytest.approx(0.5e-3)
+    assert g.fe_shift_at(entry, 0.0) == pytest.approx(-2e-3)  # the nearest outside
+    path.write_text(path.read_text() + "fsu,L4-L5,3,600,twice\n")
+    with pytest.raises(
+        InputError, match=r"shifts.csv: row 5: column .force_N.: expected a force > 0 given once"
+    ):
+        g.load_fe_shifts(path)
 
 
 def test_an_fe_disc_without_a_fitted_shift_is_named(monkeypatch):
