@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import least_squares
 
+from spine_mj.errors import NumericalError
 from spine_mj.follower.guides import (
     FORCE_RANGE_N,
     GUIDES_FILE,
@@ -25,6 +26,10 @@ from spine_mj.model import ModelRecipe, assemble, load
 from spine_mj.protocols.rom import range_of_motion
 from spine_mj.units import MM
 
+SETTLE_DEG_S = 0.2
+"""A co-simulated run of the FE guide fit rests once every level turns slower than this."""
+SETTLE_S = 2.0
+"""Longest simulated time of one such run [s]."""
 CRITERION_DEG = 0.25
 """Largest rotation the follower load alone may cause (Dreischarf et al. 2010)."""
 FORCE_N = FORCE_RANGE_N
@@ -76,6 +81,10 @@ def fe_rotation(level: str, fsu: bool, force_N: float, shift_m: float) -> float:
     The model (the level's FSU, or its region with the FE disc there) is assembled afresh, its
     guide above the FE disc put ``shift_m`` along the vertebra's x from the bushing-fitted
     position, and run (co-simulated) until it rests.
+
+    Raises:
+        NumericalError: the run did not come to rest (every level slower than
+            :data:`SETTLE_DEG_S`) within :data:`SETTLE_S`.
     """
     from spine_mj.follower.guides import fe_shift_at, load_fe_shifts
 
@@ -90,8 +99,15 @@ def fe_rotation(level: str, fsu: bool, force_N: float, shift_m: float) -> float:
     applied = 0.0 if entry is None else fe_shift_at(entry, force_N)
     spine.model.site_pos[site, 0] += shift_m - applied
     rom = range_of_motion(
-        spine, "flexion", 0.0, follower_N=force_N, rate_tol_deg_s=0.2, max_time_s=2.0
+        spine, "flexion", 0.0, follower_N=force_N, rate_tol_deg_s=SETTLE_DEG_S, max_time_s=SETTLE_S
     )
+    if not rom.settled:
+        span = "FSU" if fsu else "region"
+        raise NumericalError(
+            f"follower fit: the co-simulated {level} ({span}) under {force_N:g} N with its guide "
+            f"shifted {shift_m / MM:+.3f} mm still turned faster than {SETTLE_DEG_S:g} deg/s at "
+            f"t = {rom.time_s:.3f} s; its rotation would not be a rest"
+        )
     return rom.levels_deg[level]
 
 
