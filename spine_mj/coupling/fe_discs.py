@@ -136,7 +136,7 @@ class FeDiscs(Element):
         Args:
             model: the compiled model.
             load: (nv,) generalised forces at ``qpos0`` [N, N m].
-            passes: solves of the wrench and rest motion (the point moves by microns).
+            passes: solves of the wrench and rest motion (the point moves by tenths of a mm).
 
         Returns:
             A new element; a level with nothing to balance keeps its undeformed disc.
