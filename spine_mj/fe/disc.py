@@ -161,9 +161,7 @@ class Disc:
             The new disc (its own factorisations) and the solution at the rest motion.
         """
         sol = self.solve_load(-_motion(wrench, "wrench"))
-        new = copy.copy(self)
-        new.backend = self.backend
-        new._stress = None
+        new = self.fresh()
         m, ne = len(self.prony.tau), len(self.mesh.hexes)
         new._rest = State(
             sol.u.copy(), sol.q.copy(), np.zeros((m, ne, 8, 6)), sol.fields.S_iso.copy()

@@ -80,13 +80,16 @@ def assemble(recipe: ModelRecipe) -> SpineModel:
         elements["fe_discs"] = _fe_discs(model, recipe)
     if fused:
         elements["implants"] = _implants(model, recipe.fusion)
-    elements["bushings"] = balanced_at_neutral(model, elements)
+    load = neutral_load(model, elements)
+    elements["bushings"] = balanced_at_neutral(model, elements, load)
     if "fe_discs" in elements:
-        elements["fe_discs"] = elements["fe_discs"].balanced(model, neutral_load(model, elements))
+        elements["fe_discs"] = elements["fe_discs"].balanced(model, load)
     return SpineModel(model, elements, recipe=recipe, anatomy=anatomy, spec=spec)
 
 
-def balanced_at_neutral(model: mujoco.MjModel, elements: dict) -> Bushings:
+def balanced_at_neutral(
+    model: mujoco.MjModel, elements: dict, load: np.ndarray | None = None
+) -> Bushings:
     """The bushings with the preload that puts the model in equilibrium at its neutral posture.
 
     At ``qpos0`` the other elements (ligament pretension) load every level; each bushing gets
@@ -95,13 +98,18 @@ def balanced_at_neutral(model: mujoco.MjModel, elements: dict) -> Bushings:
     force elements act between its two vertebrae, so at rest only that level's joint feels them,
     and one 6x6 solve per level balances it. Levels with an FE disc have no bushing: their disc
     is prestressed instead (:meth:`spine_mj.coupling.fe_discs.FeDiscs.balanced`).
+
+    Args:
+        model: the compiled model.
+        elements: its force elements, the bushings among them.
+        load: :func:`neutral_load` of the elements, if already computed.
     """
     bushings = elements["bushings"]
     if not bushings.names:
         return bushings
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)  # positions, com and cdof at qpos0, at rest
-    load = neutral_load(model, elements)
+    load = neutral_load(model, elements) if load is None else load
     wrench = np.zeros((len(bushings.names), 6))
     for i, dofs in enumerate(_level_dofs(model, bushings)):
         unit = _unit_response(model, data, bushings, i)[dofs]  # (6 dofs, 6 wrench components)
