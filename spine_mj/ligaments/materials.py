@@ -42,7 +42,8 @@ class LigamentMaterials:
         reference_length: length with which the strains were derived [m].
         source: provenance of each entry.
         slack: slack at the neutral posture [m] (0: taut; only where the pretension is 0): the
-            rest length is the neutral length plus the slack.
+            rest length is the neutral length plus the slack, and the strains are relative to
+            that rest length.
     """
 
     keys: tuple[str, ...]
@@ -181,6 +182,7 @@ def read_materials(region: str, path: Path | str) -> LigamentMaterials:
         pretension=col["pretension_N"],
         reference_length=col["reference_length_mm"] * MM,
         source=tuple(e["source"] for e in entries),
+        slack=col["slack_mm"] * MM,
     )
 
 
@@ -253,6 +255,7 @@ _NUMERIC = {
     "damping_s": (0.0, True, ">= 0"),
     "pretension_N": (0.0, True, ">= 0"),
     "reference_length_mm": (0.0, False, "> 0"),
+    "slack_mm": (0.0, True, ">= 0"),
 }
 
 
@@ -278,6 +281,10 @@ def _parse_row(path: Path, row_number: int, row: dict, region: str) -> list[dict
         raise InputError(
             f"{at('failure_strain_1')} must be > toe_strain_1 = {row['toe_strain_1']}, "
             f"got {row['failure_strain_1']}"
+        )
+    if row["slack_mm"] > 0 and row["pretension_N"] > 0:
+        raise InputError(
+            f"{at('slack_mm')}: expected 0 where pretension_N > 0, got {row['slack_mm']}"
         )
     if not row["source"]:
         raise InputError(f"{at('source')}: expected the provenance of the row, got ''")

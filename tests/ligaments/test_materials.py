@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import scipy.stats
 
 from spine_mj.errors import InputError
 from spine_mj.ligaments import (
@@ -150,9 +151,9 @@ def test_barrett_assembly_reproduces_tabulated_corners():
 
 BASE = (
     "ligament_type,region,levels,stiffness_N_per_m,toe_strain_1,failure_strain_1,damping_s,"
-    "pretension_N,reference_length_mm,source\n"
+    "pretension_N,reference_length_mm,slack_mm,source\n"
 )
-GOOD_ROW = "ALL,cervical,C2-C3;C3-C4,100000,0.1,0.4,0.001,1.8,9.0,test\n"
+GOOD_ROW = "ALL,cervical,C2-C3;C3-C4,100000,0.1,0.4,0.001,1.8,9.0,0,test\n"
 
 
 def write(tmp_path, text, name="bad.csv"):
@@ -170,21 +171,23 @@ def test_good_tmp_table(tmp_path):
 @pytest.mark.parametrize(
     ("row", "field"),
     [
-        ("ALL,cervical,C2-C3,abc,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
-        ("ALL,cervical,C2-C3,-5,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
-        ("ALL,cervical,C2-C3,0,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
-        ("ALL,cervical,C2-C3,nan,0.1,0.4,0.001,1.8,9.0,x", "stiffness_N_per_m"),
-        ("ALL,cervical,C2-C3,1e5,0,0.4,0.001,1.8,9.0,x", "toe_strain_1"),
-        ("ALL,cervical,C2-C3,1e5,inf,inf,0.001,1.8,9.0,x", "toe_strain_1"),
-        ("ALL,cervical,C2-C3,1e5,0.4,0.4,0.001,1.8,9.0,x", "failure_strain_1"),
-        ("ALL,cervical,C2-C3,1e5,0.4,0.2,0.001,1.8,9.0,x", "failure_strain_1"),
-        ("ALL,cervical,C2-C3,1e5,0.1,0.4,-0.001,1.8,9.0,x", "damping_s"),
-        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,-1,9.0,x", "pretension_N"),
-        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,0,x", "reference_length_mm"),
-        ("ALL,lumbar,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "region"),
-        ("ALL,cervical,C2C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "levels"),
-        ("all,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,x", "ligament_type"),
-        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,", "source"),
+        ("ALL,cervical,C2-C3,abc,0.1,0.4,0.001,1.8,9.0,0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,-5,0.1,0.4,0.001,1.8,9.0,0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,0,0.1,0.4,0.001,1.8,9.0,0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,nan,0.1,0.4,0.001,1.8,9.0,0,x", "stiffness_N_per_m"),
+        ("ALL,cervical,C2-C3,1e5,0,0.4,0.001,1.8,9.0,0,x", "toe_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,inf,inf,0.001,1.8,9.0,0,x", "toe_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.4,0.4,0.001,1.8,9.0,0,x", "failure_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.4,0.2,0.001,1.8,9.0,0,x", "failure_strain_1"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,-0.001,1.8,9.0,0,x", "damping_s"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,-1,9.0,0,x", "pretension_N"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,0,0,x", "reference_length_mm"),
+        ("ALL,lumbar,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,0,x", "region"),
+        ("ALL,cervical,C2C3,1e5,0.1,0.4,0.001,1.8,9.0,0,x", "levels"),
+        ("all,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,0,x", "ligament_type"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,0,", "source"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,0,9.0,-0.1,x", "slack_mm"),
+        ("ALL,cervical,C2-C3,1e5,0.1,0.4,0.001,1.8,9.0,0.5,x", "slack_mm"),
     ],
 )
 def test_bad_row_names_file_row_and_field(tmp_path, row, field):
@@ -202,9 +205,9 @@ def test_unknown_and_missing_column(tmp_path):
 
 
 def test_short_row_duplicate_key_empty_file_and_region(tmp_path):
-    with pytest.raises(InputError, match="row 2: expected 10 cells"):
+    with pytest.raises(InputError, match="row 2: expected 11 cells"):
         load_materials("cervical", write(tmp_path, BASE + "ALL,cervical,C2-C3,1e5\n"))
-    dup = BASE + GOOD_ROW + "ALL,cervical,C3-C4,1e5,0.1,0.4,0.001,1.8,9.0,x\n"
+    dup = BASE + GOOD_ROW + "ALL,cervical,C3-C4,1e5,0.1,0.4,0.001,1.8,9.0,0,x\n"
     with pytest.raises(InputError, match="row 3: duplicate key ALL_C3_C4 \\(also row 2\\)"):
         load_materials("cervical", write(tmp_path, dup))
     with pytest.raises(InputError, match="no rows"):
@@ -256,3 +259,35 @@ def test_pintar_table_equals_fit_script_and_keeps_the_rest():
         np.testing.assert_array_equal(getattr(pin, name), getattr(first, name))
     capsule = [j for j, t in enumerate(pin.ligament_type) if t == "CL"]
     np.testing.assert_array_equal(pin.stiffness[capsule], first.stiffness[capsule])
+
+
+def barrett_ils(d, k, mu, sigma):
+    """Barrett 2016 ILS law: k (sigma phi(z) + (d + mu) Phi(z)), z = (d + mu) / sigma."""
+    z = (d + mu) / sigma
+    return k * (sigma * scipy.stats.norm.pdf(z) + (d + mu) * scipy.stats.norm.cdf(z))
+
+
+@pytest.mark.parametrize(("mu", "sigma"), [(-2.1203, 0.3032), (-0.6213, 0.2294), (-1.3, 0.8)])
+def test_recruitment_gives_barretts_linear_region_and_mean(mu, sigma):
+    """Eq 11 with the mapped slack and toe: Barrett's asymptote exactly, his mean recruitment."""
+    fit = load_script("fit_cervical_ligaments")
+    slack, d_b = fit.recruitment(mu, sigma)
+    assert slack >= 0.0 and slack + d_b / 2 == pytest.approx(-mu, rel=1e-12)
+    if slack > 0:
+        assert d_b / np.sqrt(12.0) == pytest.approx(sigma, rel=1e-12)  # the SD of a uniform
+    far = -mu + 8 * sigma + 1.0
+    eq11 = 50.0 * (far - slack - d_b / 2)
+    assert eq11 == pytest.approx(barrett_ils(far, 50.0, mu, sigma), rel=1e-9)
+
+
+def test_upper_cervical_rows_carry_barretts_recruitment():
+    """C1-C2 capsule: Barrett's own set (44.85 N/mm, mean 1.3 mm); C0-C1: the subaxial set."""
+    m = load_materials("cervical")
+    i = {k: j for j, k in enumerate(m.keys)}
+    c12, c01, tl = i["CL_C1_C2"], i["CL_C0_C1"], i["TL_C1"]
+    assert m.slack[c12] == 0.0
+    rest = m.reference_length[c12] + m.slack[c12]
+    assert m.toe_strain[c12] * rest == pytest.approx(2.6e-3, rel=1e-3)  # d_B = 2 x 1.3 mm
+    assert m.stiffness[c12] == pytest.approx(0.6221 * 44.85e3, rel=1e-3)
+    assert m.stiffness[c01] == pytest.approx(0.6221 * 85.80e3 * 1.11 * 1.1658, rel=1e-3)
+    assert m.slack[tl] == pytest.approx((2.1203 - np.sqrt(3.0) * 0.3032) * 1e-3, rel=1e-3)

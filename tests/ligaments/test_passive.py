@@ -162,7 +162,7 @@ def test_via_point_force_by_hand():
     _, model = build("cervical")
     lig = Ligaments.bind(model, load_materials("cervical").select(["TL_C1"]), names=["TL_C1"])
     data = perturbed(model, 11, speed=0.0, angle_rad=0.005)
-    data.qpos[model.joint("C1_tx").qposadr[0]] += 5e-4  # atlas forward on the axis: TL stretches
+    data.qpos[model.joint("C1_tx").qposadr[0]] += 2.5e-3  # atlas forward: TL past its slack
     mujoco.mj_forward(model, data)
     a, via, b = data.site_xpos[tendon_sites(model, lig.tendon[0])]
     u1, u2 = (via - a) / np.linalg.norm(via - a), (b - via) / np.linalg.norm(b - via)

@@ -26,17 +26,24 @@ plateau then equals the median failure force; the mean displacement at peak is r
 it and is within 0.05-0.51 mm for ALL, PLL, CL and ISL, while for LF, whose median curve never
 leaves the toe region, it lies before d_B and could not be used).
 
-Upper cervical: Barrett's collagen stiffness of his lognormal fibre-recruitment law (read as its
-linear-region slope in N/mm; the only upper-cervical stiffness in the data) is brought onto the
-scale of the eq 11 fits, since his subaxial values sit 1.3-2.8 times above them:
-``K = s * k_Barrett`` with ``s`` the median over the five subaxial types of
-``K_fit / k_Barrett`` (``barrett_2016_subaxial_stiffness.csv``). L_ref is the Barrett
-path length of the structure; eps_B and eps_F come from the analogous subaxial fit (named in
-``upper_cervical_inputs.csv``; strains of a type = its d / its mean Barrett length) or, where no
-analogue transfers, from the median over the five subaxial types (the LF strains are not used:
-with Barrett's short LF paths, mean 4.6 mm, its toe strain exceeds 1), except where a strength
-F_fail exists:
-``eps_F = F_fail / (K L_ref) + eps_B / 2`` (the failure plateau of the law equals the strength).
+Upper cervical: Barrett's ILS law (his model, ``cspine2016``) is ``F = ff k E[(df d - s)+]``
+with a fibre straightening displacement ``s ~ N(-mu, sigma^2)`` in mm, ``k`` his collagen
+stiffness and ``ff``, ``df`` his level-group force and displacement factors (times the mean of his
+male and female factors: the model has no sex). His ``k`` is brought onto the scale of the eq 11
+fits, since his subaxial values sit 1.3-2.8 times above them: ``K = s ff df k`` with ``s`` the
+median over the five subaxial types of ``K_fit / k_Barrett`` (``barrett_2016_subaxial_stiffness.
+csv``). Eq 11 with a slack ``s0`` is the same expectation for ``s`` uniform on
+``[s0, s0 + d_B]``; the uniform recruitment with Barrett's mean and SD (``d_B = sqrt(12) SD``,
+``s0 = mean - d_B / 2``, or ``s0 = 0`` and ``d_B = 2 mean`` where that slack would be negative)
+gives the slack and the toe (:func:`recruitment`). L_ref is the Barrett path length of the
+structure and the strains are relative to ``L_ref + s0``. The failure plateau is a strength where
+one exists (Dvorak 1988), the failure force of another row (``failure_from``), or
+(``extent``) the toe followed by a linear region as long, in strain of L_ref, as that of the
+analogous subaxial fit (``upper_cervical_inputs.csv``; strains of a type = its d / its mean
+Barrett length) or of the median over the five subaxial types. The parameters and their row
+assignment are those of Barrett's ligament coordinate file: there the 44.85 / 0.8 / -1.3 set
+belongs to the C2->C1 capsule fibres and the C1->skull capsule takes the subaxial CL set with the
+third level group's factors (literature.md 3.3 had given the first set to C0-C1).
 
 Damping C: van der Horst's coefficient is not in the data. Attributing the whole rise of the peak
 force from quasi-static (Mattucci median) to ~723 mm/s (Ivancic 2007) to eq 10 at failure gives
@@ -96,6 +103,7 @@ COLUMNS = (
     "damping_s",
     "pretension_N",
     "reference_length_mm",
+    "slack_mm",
     "source",
 )
 
@@ -274,29 +282,75 @@ def table_rows() -> list[dict[str, str]]:
                 )
             )
     scale, scale_how = barrett_scale(fits)
-    done: dict[str, float] = {}
+    failure_force: dict[str, float] = {}
     for u in read_rows("upper_cervical_inputs.csv"):
-        typ, k = u["ligament_type"], scale * float(u["barrett_collagen_stiffness_N_per_mm"])
-        l_ref = lengths[(typ, u["geometry_origin_segment"])]
-        toe_from, fail_from = u["toe_strain_from"], u["failure_strain_from"]
-        eps_b = fits[toe_from]["eps_b"]
-        if fail_from == "strength":
-            eps_f = float(u["strength_N"]) / (k * l_ref) + 0.5 * eps_b
-            fail_how = "eps_F=F_fail/(K L_ref)+eps_B/2"
-        elif fail_from in fits:
-            eps_f, fail_how = fits[fail_from]["eps_f"], f"eps_F of {fail_from}"
-        else:
-            eps_f, fail_how = done[fail_from], f"eps_F of {fail_from}"
-        done[f"{typ}_{u['levels'].replace('-', '_')}"] = eps_f
-        source = (
-            f"{u['source']}; {scale_how}; eps_B of {toe_from}; {fail_how}; subaxial strains = "
-            f"d/(mean Barrett path length of the type); L_ref=Barrett 2016 neutral path length; "
-            f"{c_how}; {NO_PRETENSION}"
-        )
-        rows.append(
-            _row(typ, u["levels"], k, eps_b, eps_f, c, PRETENSION_N.get(typ, 0.0), l_ref, source)
-        )
+        rows.append(upper_row(u, fits, lengths, scale, failure_force, f"{scale_how}; {c_how}", c))
     return rows
+
+
+def recruitment(mu: float, sigma: float) -> tuple[float, float]:
+    """Slack and toe of eq 11 with the mean and SD of a normal fibre recruitment [mm].
+
+    Barrett's law, ``F = k (sigma phi(z) + (d + mu) Phi(z))`` with ``z = (d + mu) / sigma``, is
+    ``k E[(d - s)+]`` for a straightening displacement ``s ~ N(-mu, sigma^2)``; eq 11 with slack
+    ``s0`` is the same expectation for ``s`` uniform on ``[s0, s0 + d_B]``. Matching the mean and
+    the SD gives ``d_B = sqrt(12) sigma`` and ``s0 = -mu - d_B / 2`` (the linear regions then
+    coincide); where that slack would be negative it is 0 and ``d_B = -2 mu`` (same mean).
+    """
+    d_b = np.sqrt(12.0) * sigma
+    s0 = -mu - 0.5 * d_b
+    if s0 < 0.0:
+        return 0.0, -2.0 * mu
+    return float(s0), float(d_b)
+
+
+def upper_row(
+    u: dict[str, str],
+    fits: dict[str, dict[str, float]],
+    lengths: dict[tuple[str, str], float],
+    scale: float,
+    failure_force: dict[str, float],
+    how: str,
+    c: float,
+) -> dict[str, str]:
+    """One upper-cervical row: Barrett's stiffness and recruitment, failure from a strength.
+
+    ``failure_force`` collects the failure plateau of every row by key, for rows that take
+    another's (``failure_from`` = a key).
+    """
+    typ = u["ligament_type"]
+    key = f"{typ}_{u['levels'].replace('-', '_')}"
+    ff, df = float(u["force_factor_1"]), float(u["displacement_factor_1"])
+    # Barrett's factors act as F = ff k E[(df d - s)+] = ff df k E[(d - s / df)+]
+    k = scale * ff * df * float(u["barrett_collagen_stiffness_N_per_mm"])
+    slack, d_b = recruitment(float(u["barrett_mu_mm"]) / df, float(u["barrett_sigma_mm"]) / df)
+    l_ref = lengths[(typ, u["geometry_origin_segment"])]
+    rest = l_ref + slack
+    kind = u["failure_from"]
+    if kind == "strength":
+        force, fail_how = float(u["strength_N"]), f"plateau = strength {u['strength_N']} N"
+    elif kind == "extent":
+        analogue = fits[u["linear_extent_from"]]
+        extent = (analogue["eps_f"] - analogue["eps_b"]) * l_ref
+        force = k * (d_b + extent - 0.5 * d_b)
+        fail_how = (
+            f"linear region beyond the toe as long as that of {u['linear_extent_from']} "
+            f"({extent:.2f} mm = L_ref x its eps_F - eps_B)"
+        )
+    else:
+        force, fail_how = failure_force[kind], f"plateau = failure force of {kind}"
+    failure_force[key] = force
+    d_f = force / k + 0.5 * d_b
+    mean, sd = -float(u["barrett_mu_mm"]) / df, float(u["barrett_sigma_mm"]) / df
+    same = "mean and SD" if slack > 0 else "mean, the SD cut so that the slack is not negative"
+    source = (
+        f"{u['source']}; {how.split('; ')[0]}, x the force and displacement factors "
+        f"({ff:.4f}, {df:.4f}); slack {slack:.3f} mm and d_B={d_b:.3f} mm from Barrett's "
+        f"recruitment (mean {mean:.3f} mm, SD {sd:.3f} mm: a uniform recruitment of the same "
+        f"{same}); {fail_how}; eps = d/(L_ref + slack), L_ref=Barrett 2016 neutral path length; "
+        f"{how.split('; ', 1)[1]}; {NO_PRETENSION}"
+    )
+    return _row(typ, u["levels"], k, d_b / rest, d_f / rest, c, 0.0, l_ref, source, slack)
 
 
 def yoganandan_rows() -> list[dict[str, str]]:
@@ -363,6 +417,7 @@ def _row(
     pretension_n: float,
     l_ref_mm: float,
     source: str,
+    slack_mm: float = 0.0,
 ) -> dict[str, str]:
     """One formatted table row (K converted from N/mm to N/m)."""
     return {
@@ -375,6 +430,7 @@ def _row(
         "damping_s": f"{c:.5f}",
         "pretension_N": f"{pretension_n:.1f}",
         "reference_length_mm": f"{l_ref_mm:.2f}",
+        "slack_mm": f"{slack_mm:.3f}",
         "source": source,
     }
 

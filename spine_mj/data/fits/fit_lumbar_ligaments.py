@@ -98,6 +98,7 @@ def table_rows() -> list[dict[str, str]]:
                     "damping_s": f"{c:.5f}",
                     "pretension_N": f"{PRETENSION_N.get(typ, 0.0):.1f}",
                     "reference_length_mm": f"{l0:.2f}",
+                    "slack_mm": f"{0.0:.3f}",
                     "source": source,
                 }
             )
