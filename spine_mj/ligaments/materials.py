@@ -193,7 +193,7 @@ def family_blend(
 
     Stiffness is blended geometrically, K = K1^w K2^(1-w), and the toe and failure strains
     linearly, for every key of ``first`` that ``second`` also has with the same reference length
-    (the other keys stay as in ``first``); damping and pretension are ``first``'s.
+    (the other keys stay as in ``first``); damping, pretension and slack are ``first``'s.
 
     Args:
         first: the table returned at weight 1 (cervical: Mattucci 2015 curves).

@@ -284,7 +284,7 @@ def table_rows() -> list[dict[str, str]]:
     scale, scale_how = barrett_scale(fits)
     failure_force: dict[str, float] = {}
     for u in read_rows("upper_cervical_inputs.csv"):
-        rows.append(upper_row(u, fits, lengths, scale, failure_force, f"{scale_how}; {c_how}", c))
+        rows.append(upper_row(u, fits, lengths, scale, failure_force, (scale_how, c_how), c))
     return rows
 
 
@@ -310,20 +310,22 @@ def upper_row(
     lengths: dict[tuple[str, str], float],
     scale: float,
     failure_force: dict[str, float],
-    how: str,
+    how: tuple[str, str],
     c: float,
 ) -> dict[str, str]:
     """One upper-cervical row: Barrett's stiffness and recruitment, failure from a strength.
 
     ``failure_force`` collects the failure plateau of every row by key, for rows that take
-    another's (``failure_from`` = a key).
+    another's (``failure_from`` = a key); ``how`` says how the stiffness scale and the damping
+    were derived.
     """
     typ = u["ligament_type"]
     key = f"{typ}_{u['levels'].replace('-', '_')}"
     ff, df = float(u["force_factor_1"]), float(u["displacement_factor_1"])
     # Barrett's factors act as F = ff k E[(df d - s)+] = ff df k E[(d - s / df)+]
     k = scale * ff * df * float(u["barrett_collagen_stiffness_N_per_mm"])
-    slack, d_b = recruitment(float(u["barrett_mu_mm"]) / df, float(u["barrett_sigma_mm"]) / df)
+    mu, sigma = float(u["barrett_mu_mm"]) / df, float(u["barrett_sigma_mm"]) / df
+    slack, d_b = recruitment(mu, sigma)
     l_ref = lengths[(typ, u["geometry_origin_segment"])]
     rest = l_ref + slack
     kind = u["failure_from"]
@@ -332,7 +334,7 @@ def upper_row(
     elif kind == "extent":
         analogue = fits[u["linear_extent_from"]]
         extent = (analogue["eps_f"] - analogue["eps_b"]) * l_ref
-        force = k * (d_b + extent - 0.5 * d_b)
+        force = k * (extent + 0.5 * d_b)
         fail_how = (
             f"linear region beyond the toe as long as that of {u['linear_extent_from']} "
             f"({extent:.2f} mm = L_ref x its eps_F - eps_B)"
@@ -341,14 +343,13 @@ def upper_row(
         force, fail_how = failure_force[kind], f"plateau = failure force of {kind}"
     failure_force[key] = force
     d_f = force / k + 0.5 * d_b
-    mean, sd = -float(u["barrett_mu_mm"]) / df, float(u["barrett_sigma_mm"]) / df
     same = "mean and SD" if slack > 0 else "mean, the SD cut so that the slack is not negative"
     source = (
-        f"{u['source']}; {how.split('; ')[0]}, x the force and displacement factors "
+        f"{u['source']}; {how[0]}, x the force and displacement factors "
         f"({ff:.4f}, {df:.4f}); slack {slack:.3f} mm and d_B={d_b:.3f} mm from Barrett's "
-        f"recruitment (mean {mean:.3f} mm, SD {sd:.3f} mm: a uniform recruitment of the same "
+        f"recruitment (mean {-mu:.3f} mm, SD {sigma:.3f} mm: a uniform recruitment of the same "
         f"{same}); {fail_how}; eps = d/(L_ref + slack), L_ref=Barrett 2016 neutral path length; "
-        f"{how.split('; ', 1)[1]}; {NO_PRETENSION}"
+        f"{how[1]}; {NO_PRETENSION}"
     )
     return _row(typ, u["levels"], k, d_b / rest, d_f / rest, c, 0.0, l_ref, source, slack)
 
