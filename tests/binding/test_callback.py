@@ -105,21 +105,24 @@ def test_compiling_in_one_thread_leaves_another_threads_passive_forces():
     a = model()
     d = mujoco.MjData(a)
     spec = mujoco.MjSpec.from_string(XML)
-    seen, done = [], threading.Event()
+    seen, compiled, done = [], [], threading.Event()
 
-    def compile_many():
-        for _ in range(30):
+    def compile_while_stepping():
+        # compile until the stepping thread has done 50 evaluations (the two overlap whatever
+        # the scheduling; the cap only guards against a stepping thread that never runs)
+        while len(seen) < 50 and len(compiled) < 100_000:
             compile_spec(spec)
+            compiled.append(1)
         done.set()
 
     with passive_forces(a, push(1.0)):
-        worker = threading.Thread(target=compile_many)
+        worker = threading.Thread(target=compile_while_stepping)
         worker.start()
         while not done.is_set():
             mujoco.mj_forward(a, d)
             seen.append(d.qfrc_passive[0])
         worker.join()
-    assert len(seen) > 10
+    assert len(seen) >= 50 and len(compiled) >= 1
     assert seen == [1.0] * len(seen)
 
 
