@@ -21,6 +21,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from spine_mj.binding.balance import balancing_wrench
 from spine_mj.binding.element import Element, RunState
 from spine_mj.binding.pairs import SitePairs
 from spine_mj.coupling.glue import glue_bodies
@@ -147,7 +148,7 @@ class FeDiscs(Element):
         n = len(self.names)
         rest, discs, pairs = np.zeros((n, 6)), list(self.discs), self.pairs
         for _ in range(passes):
-            wrench = _balancing_wrench(model, data, pairs, load)
+            wrench = balancing_wrench(model, data, pairs, load)
             for i in np.flatnonzero(np.abs(wrench).max(axis=1) > 0.0):
                 discs[i], sol = discs[i].prestressed(wrench[i])  # warm from the last pass
                 rest[i] = sol.q
@@ -301,33 +302,3 @@ class FeDiscs(Element):
             }
             for n, s in zip(self.names, self.runs.of(data).schemes)
         }
-
-
-def _balancing_wrench(
-    model: mujoco.MjModel, data: mujoco.MjData, pairs: SitePairs, load: np.ndarray
-) -> np.ndarray:
-    """(N, 6) wrench on each slave (pair frame, about its point) that cancels ``load`` there.
-
-    ``data`` holds the kinematics at ``qpos0``. The wrench acts on the slave body at the
-    pair's superior point and oppositely on the master; only the slave's joint dofs feel it.
-    """
-    pose = pairs.pose(data, velocities=False)
-    n = len(pairs.names)
-    bodies = pairs.sites.body
-    out = np.zeros((n, 6))
-    qfrc = np.zeros(model.nv)
-    for i in range(n):  # bind time only
-        slave, master = int(bodies[i]), int(bodies[n + i])
-        dofs = np.arange(
-            model.body_dofadr[slave], model.body_dofadr[slave] + model.body_dofnum[slave]
-        )
-        unit = np.zeros((len(dofs), 6))
-        for k in range(6):
-            f = pose.frame[i][:, k] if k < 3 else np.zeros(3)
-            t = pose.frame[i][:, k - 3] if k >= 3 else np.zeros(3)
-            qfrc[:] = 0.0
-            mujoco.mj_applyFT(model, data, f, t, pose.point[i], slave, qfrc)
-            mujoco.mj_applyFT(model, data, -f, -t, pose.point[i], master, qfrc)
-            unit[:, k] = qfrc[dofs]
-        out[i] = np.linalg.lstsq(unit, -load[dofs], rcond=None)[0]
-    return out

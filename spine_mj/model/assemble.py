@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from spine_mj.anatomy import Anatomy, load_anatomy
+from spine_mj.binding.balance import balancing_wrench
 from spine_mj.binding.callback import compile_spec
 from spine_mj.bushings.params import load_bushings, preload_factor
 from spine_mj.bushings.passive import Bushings
@@ -110,10 +111,7 @@ def balanced_at_neutral(
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)  # positions, com and cdof at qpos0, at rest
     load = neutral_load(model, elements) if load is None else load
-    wrench = np.zeros((len(bushings.names), 6))
-    for i, dofs in enumerate(_level_dofs(model, bushings)):
-        unit = _unit_response(model, data, bushings, i)[dofs]  # (6 dofs, 6 wrench components)
-        wrench[i] = np.linalg.solve(unit, -load[dofs])
+    wrench = balancing_wrench(model, data, bushings.pairs, load)
     return dataclasses.replace(bushings, offset=bushings.rest_for(wrench))
 
 
@@ -131,30 +129,6 @@ def neutral_load(model: mujoco.MjModel, elements: dict) -> np.ndarray:
         if name not in ("bushings", "fe_discs"):
             element.apply(model, data)
     return data.qfrc_passive.copy()
-
-
-def _level_dofs(model: mujoco.MjModel, bushings: Bushings) -> list[np.ndarray]:
-    """Per bushing, the dofs of its superior body's joint (relative to the inferior body)."""
-    out = []
-    for body in bushings.pairs.sites.body[: len(bushings.names)]:
-        start, count = model.body_dofadr[body], model.body_dofnum[body]
-        out.append(np.arange(start, start + count))
-    return out
-
-
-def _unit_response(model, data, bushings: Bushings, level: int) -> np.ndarray:
-    """(nv, 6) generalised forces of unit bushing wrenches of one level (pair frame)."""
-    pose = bushings.pairs.pose(data, velocities=False)
-    n = len(bushings.names)
-    out = np.zeros((model.nv, 6))
-    for k in range(6):  # bind time only
-        local = np.zeros((n, 6))
-        local[level, k] = 1.0
-        world = np.einsum("nij,nkj->nki", pose.frame, local.reshape(n, 2, 3))
-        both = np.concatenate([world, -world])
-        points = np.concatenate([pose.point, pose.point])
-        out[:, k] = bushings.scatter.generalized(data, both[:, 0], both[:, 1], points)
-    return out
 
 
 def recipe_anatomy(recipe: ModelRecipe) -> Anatomy:
