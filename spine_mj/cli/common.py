@@ -153,6 +153,13 @@ def add_spine_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-contacts", action="store_true", help="leave the contacts out")
     p.add_argument("--fe-disc", action="append", default=[], help="level with an FE disc (repeat)")
     add_fe_options(p)
+    p.add_argument(
+        "--fe-threads",
+        type=int,
+        default=None,
+        help="how many FE discs solve at once (default: one per disc, at most one per core; "
+        "the results do not depend on it)",
+    )
 
 
 def add_follower_options(p: argparse.ArgumentParser) -> None:
@@ -228,6 +235,10 @@ def load_spine(args: argparse.Namespace):
     from spine_mj.model import load
 
     coupling, backend = fe_choices(args, bool(args.fe_disc))
+    if args.fe_threads is not None and not args.fe_disc:
+        raise InputError(f"--fe-threads {args.fe_threads}: applies with --fe-disc")
+    if args.fe_threads is not None and args.fe_threads < 1:
+        raise InputError(f"--fe-threads: expected a whole number >= 1, got {args.fe_threads}")
     materials, record = fe_materials(args, args.fe_disc, viscous=True)
     follower = follower_N(args)
     spine = load(
@@ -239,6 +250,7 @@ def load_spine(args: argparse.Namespace):
         coupling=coupling,
         fe_backend=backend,
         fe_materials=materials,
+        fe_threads=args.fe_threads,
         follower=follower > 0,
     )
     spine.prepare()  # compiles now, not once the run is under way (where Ctrl-C could be lost)

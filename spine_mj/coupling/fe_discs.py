@@ -24,6 +24,7 @@ import numpy as np
 from spine_mj.binding.balance import balancing_wrench
 from spine_mj.binding.element import Element, RunState
 from spine_mj.binding.pairs import SitePairs
+from spine_mj.coupling import concurrent
 from spine_mj.coupling.glue import glue_bodies
 from spine_mj.coupling.gluing import at_com, relative_motion, slave_wrench_world
 from spine_mj.coupling.schemes import Scheme, Tangent
@@ -52,6 +53,19 @@ class FeRun:
         return self.current if self.current is not None else [s.solution for s in self.schemes]
 
 
+def _step(scheme: Scheme, q: np.ndarray, t: float, join: bool, record: bool):
+    """One disc's commit: a solve forced to join the others', then accept.
+
+    At a record, the scheme's ``current`` state (accepted, then brought up to date) is returned.
+    """
+    if join:
+        scheme.accept(q, t, force=True)
+    if record:
+        return scheme.current(q, t)
+    scheme.accept(q, t)
+    return None
+
+
 class FeDiscs(Element):
     """N co-simulated discs between the points P1 (slave) and the ``<level>_inf`` sites (master).
 
@@ -77,6 +91,7 @@ class FeDiscs(Element):
         *,
         stress: Callable | None = None,
         slave_offset: np.ndarray | None = None,
+        threads: int | None = None,
     ):
         """Binds the reference points of ``levels`` and the glue bodies of their vertebrae.
 
@@ -88,6 +103,8 @@ class FeDiscs(Element):
             stress: optional ``(disc, solution) -> dict`` of stress outputs to observe.
             slave_offset: (N, 3) vector from the slave site to the FE's slave point P1, in the
                 slave frame [m] (None: the FE disc height equals the site distance).
+            threads: how many discs solve at once (None: one per disc, at most one per CPU
+                core; :mod:`~spine_mj.coupling.concurrent`). The results do not depend on it.
         """
         self.names = tuple(levels)
         self.pairs = SitePairs.bind(model, self.names, superior_offset=slave_offset)
@@ -97,6 +114,7 @@ class FeDiscs(Element):
         self._rows, self._slot = np.unique(glue, return_inverse=True)
         self._glue = glue
         self._scheme = scheme
+        self.threads = concurrent.default_threads(len(self.names)) if threads is None else threads
         self._vtu_times: list[float] = []
         self._vtu_folder: Path | None = None
         self.runs: RunState[FeRun] = RunState(self._fresh_run)
@@ -240,17 +258,23 @@ class FeDiscs(Element):
     def commit(self, model: mujoco.MjModel, data: mujoco.MjData, *, record: bool = False) -> None:
         """After an accepted step: every scheme decides whether to solve, and commits.
 
-        At a recorded step (with :attr:`solve_at_records`) the FE state is brought up to date,
-        so that the recorded stresses belong to the recorded state.
+        Schemes that check together (the tangent scheme) solve together: when one is due, all
+        solve. The solves of a step, and at a recorded step (with :attr:`solve_at_records`)
+        the FE states brought up to date so that the recorded stresses belong to the recorded
+        state, run concurrently (:attr:`threads`).
         """
         run = self.runs.of(data)
-        q = self.motion(data)
-        if record and self.solve_at_records:
-            run.current = [s.current(qi, data.time) for s, qi in zip(run.schemes, q)]
-        else:
-            run.current = None
-            for scheme, qi in zip(run.schemes, q):
-                scheme.accept(qi, data.time)
+        q, t = self.motion(data), data.time
+        due = [s.due(qi, t) for s, qi in zip(run.schemes, q)]
+        joins = [any(due) and s.checks_together and not d for s, d in zip(run.schemes, due)]
+        at_record = record and self.solve_at_records
+        steps = [
+            functools.partial(_step, s, q[i], t, joins[i], at_record)
+            for i, s in enumerate(run.schemes)
+            if at_record or due[i] or joins[i]
+        ]
+        out = concurrent.run(steps, self.threads)
+        run.current = out if at_record else None
         while run.vtu_times and data.time >= run.vtu_times[0] - 1e-12:
             self._write_vtu(run, run.vtu_times.pop(0))
 

@@ -124,6 +124,15 @@ class Scheme:
         """The wrench (6,) at motion q and time t."""
         raise NotImplementedError
 
+    checks_together = False
+    """Whether the discs of a run solve together: when one disc's scheme is due, every disc's
+    solves (:meth:`spine_mj.coupling.fe_discs.FeDiscs.commit`), so that their solves run
+    concurrently."""
+
+    def due(self, q: np.ndarray, t: float) -> bool:
+        """Whether :meth:`accept` at (q, t) solves (without ``force``); this default always."""
+        return True
+
     def accept(self, q: np.ndarray, t: float, *, force: bool = False) -> None:
         """Called once per accepted step, at motion q and time t.
 
@@ -237,10 +246,14 @@ class Tangent(Scheme):
             w = w + (tau * -np.expm1(-(t - self.t_ref) / tau)) @ self.rates
         return w
 
-    def accept(self, q, t, *, force=False):  # noqa: D102
-        due = force and t > self.t_ref
+    checks_together = True
+
+    def due(self, q, t):  # noqa: D102
         waited = t - self.t_ref >= self.interval - TIME_TIE_S
-        if not due and self.scale.norm(q - self.q_ref) < 1.0 and not waited:
+        return waited or self.scale.norm(q - self.q_ref) >= 1.0
+
+    def accept(self, q, t, *, force=False):  # noqa: D102
+        if not (force and t > self.t_ref) and not self.due(q, t):
             return
         predicted = self.predict(q, t)
         sol = self._solve(q, t - self.t_ref, tangent=True)
@@ -326,9 +339,11 @@ class Regression(Scheme):
         coef, *_ = np.linalg.lstsq(x * w[:, None], np.array(self.ws) * w[:, None], rcond=None)
         return np.concatenate([[1.0], q - q0]) @ coef
 
+    def due(self, q, t):  # noqa: D102
+        return self._distances(q).min() >= 1.0 or t - self.t_ref >= self.check_every_s
+
     def accept(self, q, t, *, force=False):  # noqa: D102
-        due = force and t > self.t_ref
-        if not due and self._distances(q).min() < 1.0 and t - self.t_ref < self.check_every_s:
+        if not (force and t > self.t_ref) and not self.due(q, t):
             return
         sol = self._solve(q, t - self.t_ref, tangent=False)
         self._commit(q, t, sol)

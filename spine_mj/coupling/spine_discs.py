@@ -64,6 +64,7 @@ def bind_fe_discs(
     target_error: float | None = None,
     backend: str = "superlu",
     materials: Materials | None = None,
+    threads: int | None = None,
 ) -> FeDiscs:
     """FE discs (``spine_mj.fe.levels.build``) glued between the reference points of ``levels``.
 
@@ -75,7 +76,8 @@ def bind_fe_discs(
     ``backend`` is the discs' sparse factorisation (:mod:`spine_mj.fe.linsolve`); ``materials``
     their materials (default: the packaged fe_materials.toml); ``check_every_s`` and
     ``target_error`` options of the scheme (None: its defaults; every-stage has neither, the
-    regression scheme no target error).
+    regression scheme no target error); ``threads`` how many discs solve at once (None: one per
+    disc, at most one per CPU core).
     """
     check_levels(levels, coupling)
     discs = [
@@ -98,4 +100,6 @@ def bind_fe_discs(
     if target_error is not None and coupling == "tangent":
         options["target_error"] = target_error
     scheme = functools.partial(SCHEMES[coupling], **options)
-    return FeDiscs(model, levels, discs, scheme, stress=disc_stress, slave_offset=offset)
+    return FeDiscs(
+        model, levels, discs, scheme, stress=disc_stress, slave_offset=offset, threads=threads
+    )

@@ -80,7 +80,7 @@ def _mooney_rivlin_point(c, a10, a01, tangent, s, d, work, t):
     return i3
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _kernel(c, c10, c01, tangent, s, d):
     """S (P, 6) and, with ``tangent``, D (P, 6, 6) into ``s`` and ``d`` (see the module)."""
     work = np.empty((5, 6))
@@ -116,7 +116,7 @@ def mooney_rivlin(
     return s, (d if tangent else None)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _cauchy(f, s, pressure, out):
     """The Cauchy stress F S F^T / J + U' I at every point: F (P, 3, 3), S (P, 6), U' (P,)."""
     t = np.empty((3, 3))
@@ -337,7 +337,7 @@ def _stiffness(fo, e, g, dw, sw, grad, b0, db, ke, row):
                 ke[row, 3 * a + k, 3 * b + k] += geo
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _pass(
     ue, grad, wdet, volume, c10, c01, kappa, p0, a0, curve, scale, k_lin,
     knots, coef, count, ends, alpha, s_hist, has_hist, tangent, forces,

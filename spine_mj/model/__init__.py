@@ -20,6 +20,7 @@ def load(
     coupling: str = "tangent",
     fe_backend: str = "superlu",
     fe_materials: Materials | None = None,
+    fe_threads: int | None = None,
     disc_law: str = "exponential",
     fusion: FusionOptions | None = None,
     follower: bool = False,
@@ -42,6 +43,8 @@ def load(
             optional pardiso extra, see :mod:`spine_mj.fe.linsolve`).
         fe_materials: the FE discs' materials (default: the packaged fe_materials.toml), e.g.
             ``Materials.packaged().with_assignments(["annulus.cervical_c10_MPa=0.4"])``.
+        fe_threads: how many FE discs solve at once (None: one per disc, at most one per CPU
+            core); the results do not depend on it.
         disc_law: ``exponential`` (the disc law with a neutral zone) or ``linear`` (the paper's).
         fusion: a fused level and its implant, e.g. ``FusionOptions("C6-C7", "graft",
             "iliac-crest")``: its bushing is replaced by the implant, condensed and glued at
@@ -55,7 +58,9 @@ def load(
     Returns:
         The :class:`SpineModel` (:func:`assemble` of the :class:`ModelRecipe`).
     """
-    fe = FeOptions(coupling=coupling, backend=fe_backend, materials=fe_materials)
+    fe = FeOptions(
+        coupling=coupling, backend=fe_backend, materials=fe_materials, threads=fe_threads
+    )
     recipe = ModelRecipe(
         region,
         preload_N=preload_N,

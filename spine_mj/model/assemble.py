@@ -266,4 +266,5 @@ def _fe_discs(model: mujoco.MjModel, recipe: ModelRecipe):
         target_error=fe.target_error,
         backend=fe.backend,
         materials=fe.materials,
+        threads=fe.threads,
     )

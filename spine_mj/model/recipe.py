@@ -23,6 +23,8 @@ class FeOptions:
         viscous: Prony viscoelasticity on.
         check_every_s: the scheme's longest interval between checks [s] (None: its default).
         target_error: the tangent scheme's target prediction error (None: its default).
+        threads: how many FE discs solve at once (None: one per disc, at most one per CPU
+            core); the results do not depend on it.
     """
 
     coupling: str = "tangent"
@@ -31,6 +33,13 @@ class FeOptions:
     viscous: bool = True
     check_every_s: float | None = None
     target_error: float | None = None
+    threads: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.threads is not None and (
+            isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 1
+        ):
+            raise InputError(f"FE threads: expected a whole number >= 1, got {self.threads!r}")
 
 
 DISC_LAWS = ("exponential", "linear")

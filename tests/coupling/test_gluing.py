@@ -195,6 +195,17 @@ def test_every_stage_solves_four_times_per_step_plus_the_commit():
     assert disc.solves == 1 + 5 + 9 * 4
 
 
+def test_every_stage_solves_once_at_a_recorded_step():
+    m = model()
+    disc = LinearDisc(K)
+    assembly = Assembly(m, {"element": fe_discs(m, EveryStage, disc)})
+    d = displaced(m)
+    with assembly.active():
+        assembly.start(d)
+        stepping.advance(assembly, d, 10, record_every=1)
+    assert disc.solves == 1 + 5 + 9 * 4  # as without records
+
+
 @pytest.mark.parametrize(("scheme", "tolerance"), [(Tangent, 0.01), (Regression, 0.03)])
 def test_predictors_follow_the_reference_with_far_fewer_solves(scheme, tolerance):
     m = model()

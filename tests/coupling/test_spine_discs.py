@@ -127,3 +127,27 @@ def test_a_users_own_stepping_loop_keeps_its_loads_with_fe_discs():
             assert d.xfrc_applied[top, 4] == (1.5 if step >= 20 else 0.0)  # read 0.000 before
     np.testing.assert_array_equal(d.xfrc_applied[top], [0, 0, 0, 0, 1.5, 0])
     assert d.qvel[m.jnt_dofadr[m.body_jntadr[top] + 3] + 1] > 1e-3  # L1 responds (flexes)
+
+
+def test_two_fe_discs_solve_together_and_threads_change_no_result():
+    runs = {}
+    for threads in (1, 2):
+        spine = load(
+            "lumbar", ligaments=False, contacts=False, fe_discs=("L3-L4", "L4-L5"),
+            fe_threads=threads,
+        )  # fmt: skip
+        assert spine.elements["fe_discs"].threads == threads
+        runs[threads] = simulate(
+            spine, PureMoment("flexion", 4.0, ramp_s=0.005), 0.006, record_every_s=0.002
+        )
+    a, b = runs[1], runs[2]
+    np.testing.assert_array_equal(b.rotation_rad, a.rotation_rad)
+    for key in ("moment_Nm", "von_mises_peak_Pa", "nucleus_pressure_Pa"):
+        np.testing.assert_array_equal(b.elements["fe_discs"][key], a.elements["fe_discs"][key])
+    stats = summary(b)["fe_discs"]
+    assert stats["L3-L4"]["fe_solves"] == stats["L4-L5"]["fe_solves"] >= 3  # checked together
+
+
+def test_bad_fe_threads():
+    with pytest.raises(InputError, match="FE threads"):
+        load("lumbar", fe_discs=("L4-L5",), fe_threads=0)

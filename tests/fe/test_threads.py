@@ -31,3 +31,37 @@ def test_fe_solves_run_with_one_blas_thread(monkeypatch):
         d.solve_motion(np.array([0, 0, -1e-5, 0, 0, 0]))
         d.solve_load(np.array([0, 0, -10.0, 0, 0, 0]))
     assert seen and all(n == 1 for n in seen)
+
+
+def test_nested_and_concurrent_entries_set_the_limit_once_and_restore_it_at_the_last_exit(
+    monkeypatch,
+):
+    import threading
+
+    from spine_mj.fe import threads
+
+    calls = []
+
+    class Limiter:
+        def restore_original_limits(self):
+            calls.append("restore")
+
+    class Controller:  # records what the real one (threadpoolctl) would be asked
+        def limit(self, limits, user_api):
+            calls.append(("limit", limits, user_api))
+            return Limiter()
+
+    monkeypatch.setattr(threads, "_controller", Controller())
+    inside = threading.Event()
+
+    def worker():  # as a disc's thread of spine_mj.coupling.concurrent
+        with threads.one_blas_thread():
+            inside.set()
+
+    with threads.one_blas_thread():
+        with threads.one_blas_thread():  # nested: a decorated solver method calling another
+            thread = threading.Thread(target=worker)
+            thread.start()
+            thread.join(10)
+        assert inside.is_set() and calls == [("limit", 1, "blas")]
+    assert calls == [("limit", 1, "blas"), "restore"]
