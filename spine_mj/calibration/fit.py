@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -36,6 +36,7 @@ class FitResult:
         model_deg: the model's rotation per target at the fitted values [deg].
         evaluations: model evaluations (one rotation per target each).
         message: the optimiser's termination message.
+        weights: the tables' weights in the fit (tables not named weighed 1).
     """
 
     region: str
@@ -46,6 +47,7 @@ class FitResult:
     model_deg: np.ndarray
     evaluations: int
     message: str
+    weights: dict[str, float] = dataclasses.field(default_factory=dict)
 
     def at_bound(self, name: str) -> str | None:
         """``"lower"`` or ``"upper"`` if the fit of ``name`` ended on that bound, else None."""
@@ -66,6 +68,7 @@ class FitResult:
                     "mae_deg": float(np.abs(self.model_deg - exp)[mine].mean()),
                     "start_mae_deg": float(np.abs(self.start_deg - exp)[mine].mean()),
                     "seed_mae_deg": float(np.abs(seed - exp)[mine].mean()),
+                    "weight": float(self.weights.get(table, 1.0)),
                 }
         return {
             "region": self.region,
@@ -104,11 +107,13 @@ def calibrate(
     targets: Sequence[Target] | None = None,
     max_evaluations: int = 200,
     model: Callable[[Sequence[Target], dict], np.ndarray] | None = None,
+    weights: Mapping[str, float] | None = None,
 ) -> FitResult:
     """Bounded least squares of (model - experiment) [deg] over the named parameters.
 
     Each parameter is scaled to [0, 1] over its sourced range; scipy's trust-region-reflective
-    method keeps it inside. Every target weighs 1 deg.
+    method keeps it inside. Every target weighs 1 deg, or its table's weight: a residual is
+    multiplied by it, so weight w counts a target as w^2 targets.
 
     Args:
         region: ``cervical`` or ``lumbar``.
@@ -117,9 +122,11 @@ def calibrate(
         targets: explicit targets instead of ``tables`` (e.g. for a test).
         max_evaluations: the optimiser's budget of model evaluations.
         model: ``model(targets, parameters) -> rotations`` (default :func:`predict`).
+        weights: table -> weight of its residuals (finite, > 0; tables not named weigh 1).
 
     Raises:
-        InputError: an unknown parameter, or no target in ``tables`` for the region.
+        InputError: an unknown parameter, no target in ``tables`` for the region, or a bad
+            weight.
     """
     params = load_parameters(region)
     names = list(params) if names is None else list(names)
@@ -136,24 +143,45 @@ def calibrate(
     lo = np.array([p.lower for p in chosen])
     span = np.array([p.upper - p.lower for p in chosen])
     exp = np.array([t.experiment_deg for t in targets])
+    weight = table_weights(targets, weights)
 
     def values_of(x: np.ndarray) -> dict[str, float]:
         return {p.name: float(np.clip(lo[i] + x[i] * span[i], p.lower, p.upper))
                 for i, p in enumerate(chosen)}  # fmt: skip
 
     def residual(x: np.ndarray) -> np.ndarray:
-        return model(targets, values_of(x)) - exp
+        return weight * (model(targets, values_of(x)) - exp)
 
     x0 = np.array([(p.start - p.lower) / s if s > 0 else 0.0 for p, s in zip(chosen, span)])
-    start = residual(x0) + exp
+    start = residual(x0) / weight + exp
     fit = least_squares(
         residual, x0, bounds=(0.0, 1.0), diff_step=DIFF_STEP, max_nfev=max_evaluations,
         x_scale=1.0, method="trf",
     )  # fmt: skip
     values = values_of(fit.x)
     return FitResult(
-        region, chosen, values, targets, start, fit.fun + exp, int(fit.nfev) + 1, fit.message
-    )
+        region, chosen, values, targets, start, fit.fun / weight + exp, int(fit.nfev) + 1,
+        fit.message, dict(weights or {}),
+    )  # fmt: skip
+
+
+def table_weights(targets: Sequence[Target], weights: Mapping[str, float] | None) -> np.ndarray:
+    """Each target's weight (its table's, default 1), shape (len(targets),).
+
+    Raises:
+        InputError: a weight for a table without targets, or one not finite and > 0.
+    """
+    weights = dict(weights or {})
+    tables = {t.table for t in targets}
+    for table, w in weights.items():
+        if table not in tables:
+            raise InputError(
+                f"weight {table}={w:g}: no target of that table is fitted "
+                f"(expected one of {', '.join(sorted(tables))})"
+            )
+        if not (np.isfinite(w) and w > 0):
+            raise InputError(f"weight {table}={w:g}: expected a finite number > 0")
+    return np.array([float(weights.get(t.table, 1.0)) for t in targets])
 
 
 def parameters_table(

@@ -21,6 +21,13 @@ def register(sub) -> None:
         "--parameters", help="comma-separated names to fit (default: all of the region's)"
     )
     p.add_argument("--tables", default="table3,table4,table5", help="comma-separated tables to fit")
+    p.add_argument(
+        "--weight",
+        action="append",
+        default=[],
+        metavar="TABLE=W",
+        help="weight of a table's residuals, e.g. table5=3 (repeat; default 1 each)",
+    )
     p.add_argument("--max-evaluations", type=int, default=200, help="model evaluations allowed")
     p.add_argument("--list", action="store_true", help="list the parameters and stop")
     p.add_argument(
@@ -45,11 +52,16 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--max-evaluations {args.max_evaluations}: expected an integer >= 1")
     names = args.parameters.split(",") if args.parameters else None
     tables = tuple(t for t in args.tables.split(",") if t)
-    result = calibrate(args.region, names, tables=tables, max_evaluations=args.max_evaluations)
+    weights = _weights(args.weight)
+    result = calibrate(
+        args.region, names, tables=tables, max_evaluations=args.max_evaluations, weights=weights
+    )
     out = result.summary()
     if args.write:
         fitted = ",".join(result.summary()["tables"])  # the tables with targets in the region
-        command = f"spine-mj calibrate --region {args.region} --tables {fitted}"
+        command = f"spine-mj calibrate --region {args.region} --tables {fitted}" + "".join(
+            f" --weight {table}={w:g}" for table, w in weights.items()
+        )
         write_atomic(values_path(), parameters_table([result], command))
         out["written"] = str(values_path())
     if args.json:
@@ -59,12 +71,27 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _weights(items: list[str]) -> dict[str, float]:
+    """``TABLE=W`` options as a dict; InputError for one that is not of that form."""
+    out = {}
+    for item in items:
+        table, sep, value = item.partition("=")
+        try:
+            out[table.strip()] = float(value)
+        except ValueError:
+            sep = ""
+        if not sep or not table.strip():
+            raise InputError(f"--weight {item!r}: expected TABLE=W, e.g. table5=3")
+    return out
+
+
 def _print(out: dict) -> None:
     print(f"{out['region']}: {out['evaluations']} evaluations; {out['message']}")
     for table, s in out["tables"].items():
+        weight = f", weight {s['weight']:g}" if s["weight"] != 1.0 else ""
         print(
             f"  {table}: MAE {s['mae_deg']:.2f} deg (start {s['start_mae_deg']:.2f}, "
-            f"seed's model {s['seed_mae_deg']:.2f})"
+            f"seed's model {s['seed_mae_deg']:.2f}{weight})"
         )
     print(f"  {'target':<38}{'model':>8}{'start':>8}{'exp.':>8}{'seed':>8}")
     for key, t in out["targets"].items():

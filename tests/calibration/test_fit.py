@@ -82,3 +82,35 @@ def test_unfitted_rows_come_from_the_table_as_it_is_when_written(tmp_path):
     assert (
         "cervical,disc_stiffness_scale," in text and "spine-mj calibrate --region cervical" in text
     )
+
+
+def _one_scale(targets, values):
+    """Every rotation is the moment over the disc scale: one parameter for two tables."""
+    return np.array([t.moment_Nm / values["disc_stiffness_scale"] for t in targets])
+
+
+@pytest.mark.parametrize("w", [1.0, 3.0])
+def test_a_tables_weight_pulls_the_fit_towards_it(w):
+    t4, t5 = load_targets("lumbar", ("table4",))[0], load_targets("lumbar", ("table5",))[0]
+    a = dataclasses.replace(t4, moment_Nm=1.0, experiment_deg=1.0 / 0.9)  # wants s = 0.9
+    b = dataclasses.replace(t5, moment_Nm=1.0, experiment_deg=1.0 / 1.1)  # wants s = 1.1
+    fit = calibrate(
+        "lumbar", ["disc_stiffness_scale"], targets=[a, b], model=_one_scale,
+        weights={"table5": w},
+    )  # fmt: skip
+    # least squares of (1/s - 1/0.9) and w (1/s - 1/1.1): 1/s = (1/0.9 + w^2/1.1) / (1 + w^2)
+    expected = (1 + w**2) / (1 / 0.9 + w**2 / 1.1)
+    assert fit.values["disc_stiffness_scale"] == pytest.approx(expected, rel=1e-5)
+    s = fit.values["disc_stiffness_scale"]  # rotations reported unweighted
+    np.testing.assert_allclose(fit.model_deg, [1 / s, 1 / s], rtol=1e-12)
+    assert fit.summary()["tables"]["table5"]["weight"] == w
+
+
+@pytest.mark.parametrize(
+    ("weights", "match"),
+    [({"table3": 2.0}, "no target of that table"), ({"table5": 0.0}, "finite number > 0"),
+     ({"table5": float("nan")}, "finite number > 0")],
+)  # fmt: skip
+def test_bad_table_weights(weights, match):
+    with pytest.raises(InputError, match=match):
+        calibrate("lumbar", tables=("table4", "table5"), model=_one_scale, weights=weights)
