@@ -2,7 +2,7 @@
 
 Run: python benchmarks/cosim.py [--json] [--quick] [--window S] [--tight] [--wall-only N]
        [--backend superlu|pardiso] [--target-error E] [--record-every S]
-       [--fe-set SECTION.ENTRY=VALUE ...]
+       [--fe-set SECTION.ENTRY=VALUE ...] [--threads N]
 Cervical flexion, 1.5 N m on the head (ramp 0.1 s), FE discs at C5-C6 and C6-C7, records every
 1 ms. The every-stage reference and the tangent scheme are compared over the reference window
 (--window, default the whole 0.4 s; --quick: the first 2 ms, and a 20 ms run; every-stage solves
@@ -23,7 +23,8 @@ translations of the FE levels (max_fe_translation_diff_percent, relative to the 
 the rotation difference of every level (rotation_diff_percent_by_level) comes with the level's
 largest flexion rotation in the window (max_rotation_deg_by_level). --fe-set changes a constant
 of the FE discs (spine_mj/data/fe_materials.toml) in every run, e.g.
---fe-set fibres.inner_angle_deg=45.
+--fe-set fibres.inner_angle_deg=45. --threads is how many FE discs solve at once (default: one
+per disc, at most one per core; the results do not depend on it, the wall does).
 """
 
 import argparse
@@ -41,6 +42,7 @@ FE_LEVELS = ("C5-C6", "C6-C7")
 BACKEND = "superlu"
 TARGET_ERROR = None
 FE_MATERIALS = None
+THREADS = None
 
 
 def run(coupling, duration, fe=True, tight=False, record_every_s=1e-3):
@@ -51,6 +53,7 @@ def run(coupling, duration, fe=True, tight=False, record_every_s=1e-3):
         materials=FE_MATERIALS,
         target_error=5e-4 if tight else TARGET_ERROR,
         check_every_s=2e-3 if tight else None,
+        threads=THREADS,
     )
     spine = assemble(ModelRecipe("cervical", fe_discs=FE_LEVELS if fe else (), fe=options))
     spine.prepare()  # the compiled passive path is built once per process, not timed
@@ -80,7 +83,7 @@ def percent_diff(a, b):
 
 
 def main():
-    global BACKEND, TARGET_ERROR, FE_MATERIALS
+    global BACKEND, TARGET_ERROR, FE_MATERIALS, THREADS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--quick", action="store_true")
@@ -90,9 +93,10 @@ def main():
     parser.add_argument("--backend", default=BACKEND, help="FE sparse solver")
     parser.add_argument("--target-error", type=float, default=None, help="tangent target error")
     parser.add_argument("--record-every", type=float, default=1e-3, help="window records [s]")
+    parser.add_argument("--threads", type=int, default=None, help="FE discs solving at once")
     add_set_argument(parser, "--fe-set")
     args = parser.parse_args()
-    BACKEND, TARGET_ERROR = args.backend, args.target_error
+    BACKEND, TARGET_ERROR, THREADS = args.backend, args.target_error, args.threads
     try:
         FE_MATERIALS = materials_for_run(
             args.fe_set, FE_LEVELS, viscous=True, endplate=False, option="--fe-set"
@@ -167,6 +171,7 @@ def walls(n, duration):
     med_t, med_b = float(np.median(tangent)), float(np.median(bushing))
     return {
         "backend": BACKEND,
+        "threads": THREADS,
         "duration_s": duration,
         "fe_solves_tangent": solves,
         "factorizations_tangent": factorizations,
