@@ -6,9 +6,9 @@ time of one on two cores. The tasks are split into at most ``threads`` groups in
 (disc i in group i mod threads), each group run in order on one thread, so the work of every
 disc is the same whatever the number of threads and the results are identical to a serial run.
 
-The threads belong to the process and live until it exits: a SuperLU factor must not outlive
-the thread that made it in some SciPy builds, and a disc's factor is made in one step and used
-in the next ones.
+The threads belong to the process and live until it exits: a disc's SuperLU factor is made in
+one step and used in the next ones, and SciPy's development version was reported to free a
+factor's memory when the thread that made it exits (scipy/scipy#25759).
 """
 
 from __future__ import annotations
@@ -43,7 +43,8 @@ def _executor() -> ThreadPoolExecutor:
 def run(tasks: Sequence[Callable[[], T]], threads: int) -> list[T]:
     """Every task's result, in order; the tasks run in ``threads`` threads (1: here, in order).
 
-    If tasks fail, every group still finishes and the first failure in task order is raised.
+    A failing task stops its own group; the other groups finish, and then the first failure in
+    task order is raised.
     """
     groups = min(max(int(threads), 1), len(tasks))
     if groups <= 1:

@@ -125,8 +125,8 @@ class Scheme:
         raise NotImplementedError
 
     checks_together = False
-    """Whether the discs of a run solve together: when one disc's scheme is due, every disc's
-    solves (:meth:`spine_mj.coupling.fe_discs.FeDiscs.commit`), so that their solves run
+    """Whether the discs of a run solve together: when one disc's scheme is due, every disc
+    solves (:meth:`spine_mj.coupling.fe_discs.FeDiscs.commit`), so that the solves run
     concurrently."""
 
     def due(self, q: np.ndarray, t: float) -> bool:
