@@ -14,6 +14,7 @@ from spine_mj.coupling.fe_discs import FeDiscs
 from spine_mj.coupling.glue import add_glue_bodies
 from spine_mj.coupling.gluing import relative_motion
 from spine_mj.coupling.schemes import EveryStage, MotionScale, Regression, Tangent
+from spine_mj.errors import NumericalError
 from spine_mj.kinematics import rotation_matrix
 from spine_mj.protocols import stepping
 
@@ -381,3 +382,61 @@ def test_gluing_at_an_offset_point_does_no_work_around_a_closed_loop():
         work, gross = work + step, gross + abs(step)
     assert gross > 1e-3  # J
     assert abs(work) < 1e-4 * gross
+
+
+XML2 = """<mujoco><option timestep="1e-4" integrator="RK4" gravity="0 0 0"/><worldbody>
+<body name="base" pos="0 0 0.1"><geom type="box" size=".02 .02 .01" mass="1"/>
+  <site name="D_inf" pos="0 0 -0.012"/></body>
+<body name="mid" pos="0 0 0.07"><freejoint/><geom type="box" size=".02 .02 .01" mass="0.5"/>
+  <site name="D_sup" pos="0 0 0.018"/><site name="E_inf" pos="0.002 0 -0.012"/></body>
+<body name="top" pos="0 0 0.04"><freejoint/><geom type="box" size=".02 .02 .01" mass="0.3"/>
+  <site name="E_sup" pos="0.002 0 0.018"/></body>
+</worldbody></mujoco>"""
+
+
+class FailingDisc(LinearDisc):
+    """A linear disc whose solve number ``fail_at`` raises a NumericalError."""
+
+    def __init__(self, k, fail_at):
+        super().__init__(k)
+        self.fail_at = fail_at
+
+    def solve_motion(self, q, dt=None, *, tangent=True):
+        if self.solves + 1 == self.fail_at:
+            raise NumericalError("FE disc E did not converge (test)")
+        return super().solve_motion(q, dt, tangent=tangent)
+
+
+def _two_discs(discs, threads):
+    """Discs D and E; only E's motion triggers solves (D's scale is 1 m / 1 rad, no timed
+    checks), so D solves only when it joins E."""
+    spec = mujoco.MjSpec.from_string(XML2)
+    add_glue_bodies(spec, ["base", "mid", "top"])
+    m = compile_spec(spec)
+
+    def scheme(disc):
+        scale = MotionScale(1.0, 1.0) if disc is discs[0] else MotionScale(5e-5, 5e-3)
+        return Tangent(disc, scale=scale, check_every_s=1.0, first_check_s=1.0)
+
+    fe = FeDiscs(m, ["D", "E"], discs, scheme, threads=threads)
+    d = mujoco.MjData(m)
+    d.qpos[7:10] += [2e-4, -1e-4, 1e-4]  # only the top body (disc E) starts displaced
+    return fe, m, d
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_two_discs_solve_together_whatever_the_threads(threads):
+    discs = [LinearDisc(K), LinearDisc(0.5 * K)]
+    fe, m, d = _two_discs(discs, threads)
+    out = run(fe, m, d, 200)
+    assert discs[0].solves == discs[1].solves > 3  # E is due, D joins it
+    assert len(discs[0].commits) == len(discs[1].commits)
+    ref_discs = [LinearDisc(K), LinearDisc(0.5 * K)]
+    fe1, m1, d1 = _two_discs(ref_discs, 1)
+    np.testing.assert_array_equal(out, run(fe1, m1, d1, 200))
+
+
+def test_a_disc_failing_in_its_thread_stops_the_step_with_its_error():
+    fe, m, d = _two_discs([LinearDisc(K), FailingDisc(0.5 * K, fail_at=3)], 2)
+    with pytest.raises(NumericalError, match="FE disc E did not converge"):
+        run(fe, m, d, 200)
