@@ -41,6 +41,6 @@ def test_the_first_failure_in_task_order_is_raised_after_every_group_finished():
     assert done == [0]  # group 0 stops at its failing task 2; group 1 at task 1
 
 
-def test_one_thread_per_task_at_most_one_per_core():
-    assert concurrent.default_threads(1) == 1
-    assert 1 <= concurrent.default_threads(64) <= 64
+def test_one_thread_per_task_at_most_one_per_core(monkeypatch):
+    monkeypatch.setattr(concurrent.os, "sched_getaffinity", lambda pid: {0, 1, 2}, raising=False)
+    assert [concurrent.default_threads(n) for n in (0, 1, 2, 3, 8)] == [1, 1, 2, 3, 3]
